@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs every Debian package corvid needs to build, test and benchmark.
+# Usage: sudo scripts/install-deps.sh   (or as root). Safe to run again.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev coinor-libipopt-dev libfcl-dev libccd-dev
+  liburdfdom-dev liburdfdom-tools
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+  python3 python3-yaml python3-matplotlib
+  nodejs chromium
+)
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${packages[@]}"
+# Debian's nodejs ships npm separately; other node builds bring their own.
+command -v npm >/dev/null 2>&1 || apt-get install -y -qq --no-install-recommends npm
