@@ -5,8 +5,8 @@ add_executable(corvid main.cpp ${CORVID_COMMAND_SOURCES})
 target_compile_definitions(corvid PRIVATE CORVID_VERSION="${PROJECT_VERSION}"
                            CORVID_SOURCE_DIR="${CORVID_SOURCE_DIR}")
 target_link_libraries(corvid PRIVATE corvid_common Threads::Threads)
-foreach(lib corvid_pddl corvid_planners corvid_external corvid_geometry corvid_collision
-            corvid_optim corvid_pathopt corvid_lgp corvid_io)
+foreach(lib corvid_pddl corvid_export corvid_planners corvid_external corvid_geometry corvid_collision
+            corvid_optim corvid_pathopt corvid_lgp corvid_io corvid_viewer)
   if(TARGET ${lib})
     target_link_libraries(corvid PRIVATE ${lib})
   endif()
