@@ -33,7 +33,7 @@ if(CORVID_BUILD_TESTS)
 endif()
 
 # Each module folder brings its own CMakeLists.txt; the order is the dependency order.
-foreach(dir src/common translators planners src/geometry src/collision src/optim src/pathopt src/lgp src/io src/cli tests scripts)
+foreach(dir src/common translators planners src/geometry src/collision src/io src/optim src/pathopt src/lgp src/viewer src/cli tests scripts)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
