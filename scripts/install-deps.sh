@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   python3 python3-yaml python3-matplotlib
-  nodejs chromium
+  nodejs chromium ompl-demos
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
