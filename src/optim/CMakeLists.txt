@@ -1,0 +1,7 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(corvid_optim problem.cpp solver.cpp ipopt_adapter.cpp finite_difference.cpp)
+target_include_directories(corvid_optim PUBLIC ${CORVID_SOURCE_DIR}/src)
+target_link_libraries(corvid_optim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

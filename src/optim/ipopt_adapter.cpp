@@ -1,0 +1,214 @@
+#include "optim/ipopt_adapter_internal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <unordered_map>
+
+namespace corvid::optim::internal {
+namespace {
+constexpr double kIpoptInf = 1e19;
+double clipInf(double v) { return std::max(-kIpoptInf, std::min(kIpoptInf, v)); }
+}  // namespace
+
+IpoptAdapter::IpoptAdapter(const Problem& problem, const Eigen::VectorXd& x0,
+                           const SolverOptions& options, const Multipliers* warm)
+    : problem_(problem), x0_(x0), options_(options), warm_(warm) {
+  n_ = problem.numVariables();
+  const KindStructure& eq = problem.structure(TermKind::kEquality);
+  const KindStructure& in = problem.structure(TermKind::kInequality);
+  mEq_ = eq.rows;
+  mIneq_ = in.rows;
+  jacRow_ = eq.row;
+  jacCol_ = eq.col;
+  for (size_t i = 0; i < in.row.size(); ++i) {
+    jacRow_.push_back(in.row[i] + mEq_);
+    jacCol_.push_back(in.col[i]);
+  }
+  if (options.hessian == HessianMode::kGaussNewton) {
+    // Entries of each cost row, then all pairs (lower triangle) of those entries.
+    const KindStructure& cs = problem.structure(TermKind::kCost);
+    std::vector<std::vector<int>> rowEntries(cs.rows);
+    for (size_t e = 0; e < cs.row.size(); ++e) rowEntries[cs.row[e]].push_back(static_cast<int>(e));
+    std::unordered_map<long long, int> index;
+    for (const auto& entries : rowEntries) {
+      for (size_t a = 0; a < entries.size(); ++a) {
+        for (size_t b = 0; b <= a; ++b) {
+          int ea = entries[a], eb = entries[b];
+          int ca = cs.col[ea], cb = cs.col[eb];
+          if (ca < cb) {
+            std::swap(ca, cb);
+            std::swap(ea, eb);
+          }
+          const long long key = static_cast<long long>(ca) * n_ + cb;
+          auto it = index.find(key);
+          int k;
+          if (it == index.end()) {
+            k = static_cast<int>(hessRow_.size());
+            index.emplace(key, k);
+            hessRow_.push_back(ca);
+            hessCol_.push_back(cb);
+          } else {
+            k = it->second;
+          }
+          hessPairs_.push_back({ea, eb, k});
+        }
+      }
+    }
+  }
+}
+
+bool IpoptAdapter::update(const Ipopt::Number* x) {
+  if (cacheValid_ && std::memcmp(cachedX_.data(), x, sizeof(double) * n_) == 0) return evalOk_;
+  cachedX_ = Eigen::Map<const Eigen::VectorXd>(x, n_);
+  cacheValid_ = true;
+  try {
+    problem_.evaluate(cachedX_, eval_);
+    evalOk_ = eval_.cost.value.allFinite() && eval_.cost.jacobian.allFinite() &&
+              eval_.equality.value.allFinite() && eval_.equality.jacobian.allFinite() &&
+              eval_.inequality.value.allFinite() && eval_.inequality.jacobian.allFinite();
+  } catch (const std::exception&) {
+    evalOk_ = false;
+  }
+  return evalOk_;
+}
+
+bool IpoptAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnzJac,
+                                Ipopt::Index& nnzHess, IndexStyleEnum& style) {
+  n = n_;
+  m = mEq_ + mIneq_;
+  nnzJac = static_cast<Ipopt::Index>(jacRow_.size());
+  nnzHess = static_cast<Ipopt::Index>(hessRow_.size());
+  style = C_STYLE;
+  start_ = std::chrono::steady_clock::now();
+  return true;
+}
+
+bool IpoptAdapter::get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu,
+                                   Ipopt::Index m, Ipopt::Number* gl, Ipopt::Number* gu) {
+  for (Ipopt::Index i = 0; i < n; ++i) {
+    xl[i] = clipInf(problem_.lowerBounds()[i]);
+    xu[i] = clipInf(problem_.upperBounds()[i]);
+  }
+  for (Ipopt::Index i = 0; i < m; ++i) {
+    gl[i] = i < mEq_ ? 0.0 : -kIpoptInf;
+    gu[i] = 0.0;
+  }
+  return true;
+}
+
+bool IpoptAdapter::get_starting_point(Ipopt::Index n, bool initX, Ipopt::Number* x, bool initZ,
+                                      Ipopt::Number* zl, Ipopt::Number* zu, Ipopt::Index m,
+                                      bool initLambda, Ipopt::Number* lambda) {
+  if (initX)
+    for (Ipopt::Index i = 0; i < n; ++i)
+      x[i] = std::min(problem_.upperBounds()[i], std::max(problem_.lowerBounds()[i], x0_[i]));
+  const bool haveWarm = warm_ && warm_->constraints.size() == m &&
+                        warm_->lowerBounds.size() == n && warm_->upperBounds.size() == n;
+  if (initZ) {
+    if (!haveWarm) return false;
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      zl[i] = warm_->lowerBounds[i];
+      zu[i] = warm_->upperBounds[i];
+    }
+  }
+  if (initLambda) {
+    if (!haveWarm) return false;
+    for (Ipopt::Index i = 0; i < m; ++i) lambda[i] = warm_->constraints[i];
+  }
+  return true;
+}
+
+bool IpoptAdapter::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) {
+  if (!update(x)) return false;
+  f = eval_.objective;
+  return true;
+}
+
+bool IpoptAdapter::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
+                               Ipopt::Number* grad) {
+  if (!update(x)) return false;
+  std::fill(grad, grad + n, 0.0);
+  const KindStructure& cs = problem_.structure(TermKind::kCost);
+  for (size_t e = 0; e < cs.row.size(); ++e)
+    grad[cs.col[e]] += 2.0 * eval_.cost.jacobian[e] * eval_.cost.value[cs.row[e]];
+  return true;
+}
+
+bool IpoptAdapter::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                          Ipopt::Number* g) {
+  if (!update(x)) return false;
+  for (int i = 0; i < mEq_; ++i) g[i] = eval_.equality.value[i];
+  for (int i = 0; i < mIneq_; ++i) g[mEq_ + i] = eval_.inequality.value[i];
+  return true;
+}
+
+bool IpoptAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                              Ipopt::Index nele, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                              Ipopt::Number* values) {
+  if (values == nullptr) {
+    for (Ipopt::Index i = 0; i < nele; ++i) {
+      iRow[i] = jacRow_[i];
+      jCol[i] = jacCol_[i];
+    }
+    return true;
+  }
+  if (!update(x)) return false;
+  const Eigen::Index ne = eval_.equality.jacobian.size();
+  for (Eigen::Index i = 0; i < ne; ++i) values[i] = eval_.equality.jacobian[i];
+  for (Eigen::Index i = 0; i < eval_.inequality.jacobian.size(); ++i)
+    values[ne + i] = eval_.inequality.jacobian[i];
+  return true;
+}
+
+bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number objFactor,
+                          Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele,
+                          Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  if (values == nullptr) {
+    for (Ipopt::Index i = 0; i < nele; ++i) {
+      iRow[i] = hessRow_[i];
+      jCol[i] = hessCol_[i];
+    }
+    return true;
+  }
+  if (!update(x)) return false;
+  std::fill(values, values + nele, 0.0);
+  const Eigen::VectorXd& J = eval_.cost.jacobian;
+  for (const HessPair& p : hessPairs_) {
+    values[p.index] += 2.0 * objFactor * J[p.entryA] * J[p.entryB];
+  }
+  return true;
+}
+
+void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                                     const Ipopt::Number* zl, const Ipopt::Number* zu,
+                                     Ipopt::Index m, const Ipopt::Number*,
+                                     const Ipopt::Number* lambda, Ipopt::Number,
+                                     const Ipopt::IpoptData*,
+                                     Ipopt::IpoptCalculatedQuantities*) {
+  hasFinal_ = true;
+  finalX_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  finalMult_.lowerBounds = Eigen::Map<const Eigen::VectorXd>(zl, n);
+  finalMult_.upperBounds = Eigen::Map<const Eigen::VectorXd>(zu, n);
+  finalMult_.constraints = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+}
+
+bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                         Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                         Ipopt::IpoptCalculatedQuantities*) {
+  iterations_ = iter;
+  if (options_.timeLimit > 0) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (s > options_.timeLimit) {
+      timedOut_ = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace corvid::optim::internal

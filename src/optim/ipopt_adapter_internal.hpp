@@ -1,0 +1,85 @@
+#pragma once
+// Internal: the Ipopt TNLP over an optim::Problem. Not installed, not included by public
+// headers. The triplet structure (Jacobian, Gauss-Newton Hessian) is built once in the
+// constructor; values are cached by x so one evaluation serves f, grad f, g and Jacobian.
+
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <vector>
+
+#include "optim/problem.hpp"
+#include "optim/solver.hpp"
+
+namespace corvid::optim::internal {
+
+class IpoptAdapter : public Ipopt::TNLP {
+ public:
+  IpoptAdapter(const Problem& problem, const Eigen::VectorXd& x0, const SolverOptions& options,
+               const Multipliers* warm);
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnzJac,
+                    Ipopt::Index& nnzHess, IndexStyleEnum& style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m,
+                       Ipopt::Number* gl, Ipopt::Number* gu) override;
+  bool get_starting_point(Ipopt::Index n, bool initX, Ipopt::Number* x, bool initZ,
+                          Ipopt::Number* zl, Ipopt::Number* zu, Ipopt::Index m, bool initLambda,
+                          Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool newX, Ipopt::Number& f) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool newX,
+                   Ipopt::Number* grad) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool newX, Ipopt::Index m,
+              Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool newX, Ipopt::Index m,
+                  Ipopt::Index nele, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                  Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool newX, Ipopt::Number objFactor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool newLambda, Ipopt::Index nele,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* zl, const Ipopt::Number* zu, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number f, const Ipopt::IpoptData* data,
+                         Ipopt::IpoptCalculatedQuantities* cq) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number f,
+                             Ipopt::Number infPr, Ipopt::Number infDu, Ipopt::Number mu,
+                             Ipopt::Number dNorm, Ipopt::Number regSize, Ipopt::Number alphaDu,
+                             Ipopt::Number alphaPr, Ipopt::Index lsTrials,
+                             const Ipopt::IpoptData* data,
+                             Ipopt::IpoptCalculatedQuantities* cq) override;
+
+  int hessianNonzeros() const { return static_cast<int>(hessRow_.size()); }
+  int jacobianNonzeros() const { return static_cast<int>(jacRow_.size()); }
+  bool timedOut() const { return timedOut_; }
+  int iterations() const { return iterations_; }
+  bool hasFinal() const { return hasFinal_; }
+  const Eigen::VectorXd& finalX() const { return finalX_; }
+  const Multipliers& finalMultipliers() const { return finalMult_; }
+
+ private:
+  bool update(const Ipopt::Number* x);
+
+  struct HessPair {
+    int entryA, entryB, index;
+  };
+
+  const Problem& problem_;
+  Eigen::VectorXd x0_;
+  SolverOptions options_;
+  const Multipliers* warm_;
+  int n_ = 0, mEq_ = 0, mIneq_ = 0;
+  std::vector<int> jacRow_, jacCol_;
+  std::vector<int> hessRow_, hessCol_;
+  std::vector<HessPair> hessPairs_;
+  Eigen::VectorXd cachedX_;
+  bool cacheValid_ = false;
+  bool evalOk_ = false;
+  Evaluation eval_;
+  std::chrono::steady_clock::time_point start_;
+  bool timedOut_ = false;
+  int iterations_ = 0;
+  bool hasFinal_ = false;
+  Eigen::VectorXd finalX_;
+  Multipliers finalMult_;
+};
+
+}  // namespace corvid::optim::internal

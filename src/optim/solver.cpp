@@ -1,0 +1,179 @@
+#include "optim/solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "optim/ipopt_adapter_internal.hpp"
+
+namespace corvid::optim {
+
+std::string SolverOptions::validate() const {
+  std::ostringstream out;
+  if (maxIterations <= 0) out << "maxIterations must be positive (is " << maxIterations << "). ";
+  if (!(tolerance > 0)) out << "tolerance must be positive. ";
+  if (!(constraintTolerance > 0)) out << "constraintTolerance must be positive. ";
+  if (!(acceptableTolerance >= tolerance))
+    out << "acceptableTolerance must be at least tolerance. ";
+  if (acceptableIterations < 0) out << "acceptableIterations must be >= 0. ";
+  if (!(muInit > 0)) out << "muInit must be positive. ";
+  if (printLevel < 0 || printLevel > 12) out << "printLevel must be in 0..12. ";
+  if (linearSolver.empty()) out << "linearSolver must be named. ";
+  if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
+  std::string s = out.str();
+  if (!s.empty()) s.pop_back();
+  return s;
+}
+
+const char* solverStatusName(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::kConverged: return "converged";
+    case SolverStatus::kInfeasible: return "infeasible";
+    case SolverStatus::kIterationLimit: return "iteration-limit";
+    case SolverStatus::kTimeLimit: return "time-limit";
+    case SolverStatus::kNumericalFailure: return "numerical-failure";
+    case SolverStatus::kInvalidProblem: return "invalid-problem";
+  }
+  return "?";
+}
+
+std::string SolverResult::briefReport() const {
+  std::ostringstream out;
+  out << solverStatusName(status) << ": cost " << cost << ", violation eq " << violation.equalitySum
+      << " ineq " << violation.inequalitySum << ", " << iterations << " iterations, " << seconds
+      << " s";
+  return out.str();
+}
+
+std::string SolverResult::fullReport() const {
+  std::ostringstream out;
+  out << briefReport() << "\n"
+      << "  message: " << message << "\n"
+      << "  variables " << numVariables << ", cost rows " << numCostRows << ", equalities "
+      << numEqualities << ", inequalities " << numInequalities << "\n"
+      << "  jacobian nonzeros " << jacobianNonzeros << ", hessian nonzeros " << hessianNonzeros
+      << "\n"
+      << "  max |h| " << violation.equalityMax << ", max g+ " << violation.inequalityMax << "\n";
+  return out.str();
+}
+
+namespace {
+
+SolverStatus mapStatus(Ipopt::ApplicationReturnStatus s, bool timedOut) {
+  using namespace Ipopt;
+  switch (s) {
+    case Solve_Succeeded:
+    case Solved_To_Acceptable_Level:
+    case Feasible_Point_Found:
+      return SolverStatus::kConverged;
+    case Infeasible_Problem_Detected:
+      return SolverStatus::kInfeasible;
+    case Maximum_Iterations_Exceeded:
+      return SolverStatus::kIterationLimit;
+    case Maximum_CpuTime_Exceeded:
+      return SolverStatus::kTimeLimit;
+    case User_Requested_Stop:
+      return timedOut ? SolverStatus::kTimeLimit : SolverStatus::kNumericalFailure;
+    case Invalid_Problem_Definition:
+    case Invalid_Option:
+    case Not_Enough_Degrees_Of_Freedom:
+      return SolverStatus::kInvalidProblem;
+    default:
+      return SolverStatus::kNumericalFailure;
+  }
+}
+
+const char* statusMessage(Ipopt::ApplicationReturnStatus s) {
+  using namespace Ipopt;
+  switch (s) {
+    case Solve_Succeeded: return "Solve_Succeeded";
+    case Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Diverging_Iterates: return "Diverging_Iterates";
+    case User_Requested_Stop: return "User_Requested_Stop";
+    case Feasible_Point_Found: return "Feasible_Point_Found";
+    case Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Restoration_Failed: return "Restoration_Failed";
+    case Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Invalid_Option: return "Invalid_Option";
+    case Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "Ipopt_Internal_Error";
+  }
+}
+
+}  // namespace
+
+SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
+                   const SolverOptions& options, const Multipliers* warm) {
+  const auto start = std::chrono::steady_clock::now();
+  SolverResult result;
+  result.numVariables = problem.numVariables();
+  result.numCostRows = problem.structure(TermKind::kCost).rows;
+  result.numEqualities = problem.structure(TermKind::kEquality).rows;
+  result.numInequalities = problem.structure(TermKind::kInequality).rows;
+  result.x = x0;
+  const std::string invalid = options.validate();
+  if (!invalid.empty() || x0.size() != problem.numVariables()) {
+    result.status = SolverStatus::kInvalidProblem;
+    result.message = !invalid.empty() ? invalid
+                                      : "x0 has " + std::to_string(x0.size()) +
+                                            " entries, the problem " +
+                                            std::to_string(problem.numVariables());
+    return result;
+  }
+
+  Ipopt::SmartPtr<internal::IpoptAdapter> nlp = new internal::IpoptAdapter(problem, x0, options, warm);
+  result.jacobianNonzeros = nlp->jacobianNonzeros();
+  result.hessianNonzeros = nlp->hessianNonzeros();
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetIntegerValue("print_level", options.printLevel);
+  o.SetStringValue("sb", "yes");
+  o.SetIntegerValue("max_iter", options.maxIterations);
+  if (options.timeLimit > 0) o.SetNumericValue("max_cpu_time", options.timeLimit);
+  o.SetNumericValue("tol", options.tolerance);
+  o.SetNumericValue("constr_viol_tol", options.constraintTolerance);
+  o.SetNumericValue("acceptable_tol", options.acceptableTolerance);
+  o.SetIntegerValue("acceptable_iter", options.acceptableIterations);
+  o.SetStringValue("nlp_scaling_method", options.gradientScaling ? "gradient-based" : "none");
+  o.SetNumericValue("mu_init", options.muInit);
+  o.SetStringValue("linear_solver", options.linearSolver);
+  o.SetStringValue("hessian_approximation",
+                   options.hessian == HessianMode::kGaussNewton ? "exact" : "limited-memory");
+  if (options.warmStart && warm) {
+    o.SetStringValue("warm_start_init_point", "yes");
+    o.SetNumericValue("warm_start_bound_push", 1e-6);
+    o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  }
+
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  result.status = mapStatus(status, nlp->timedOut());
+  result.message = statusMessage(status);
+  result.iterations = nlp->iterations();
+  if (nlp->hasFinal()) {
+    result.x = nlp->finalX();
+    result.multipliers = nlp->finalMultipliers();
+  }
+  if (result.x.allFinite()) {
+    Evaluation e;
+    try {
+      problem.evaluate(result.x, e);
+      result.cost = e.objective;
+      result.violation = violation(e);
+    } catch (const std::exception& ex) {
+      result.status = SolverStatus::kNumericalFailure;
+      result.message += std::string("; final evaluation failed: ") + ex.what();
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace corvid::optim

@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// Solving a Problem with Ipopt (the adapter is internal). Options with defaults and a
+/// validator, a status that distinguishes why the solver stopped, brief and full reports.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "optim/problem.hpp"
+
+namespace corvid::optim {
+
+/// How the Hessian of the Lagrangian is formed.
+enum class HessianMode {
+  kGaussNewton,  ///< 2 J^T J of the sum-of-squares costs; constraint curvature ignored
+  kLimitedMemory,  ///< Ipopt's limited-memory quasi-Newton (L-BFGS) approximation
+};
+
+struct SolverOptions {
+  HessianMode hessian = HessianMode::kGaussNewton;
+  int maxIterations = 300;
+  /// Wall-clock limit in seconds (checked every iteration; Ipopt's max_cpu_time is set to
+  /// the same value). <= 0 means none.
+  double timeLimit = 10.0;
+  double tolerance = 1e-6;            ///< Ipopt tol (scaled NLP error)
+  double constraintTolerance = 1e-6;  ///< Ipopt constr_viol_tol (absolute, unscaled)
+  double acceptableTolerance = 1e-4;  ///< Ipopt acceptable_tol
+  int acceptableIterations = 10;      ///< Ipopt acceptable_iter
+  bool gradientScaling = true;        ///< Ipopt nlp_scaling_method gradient-based (else none)
+  double muInit = 0.1;                ///< initial barrier parameter
+  bool warmStart = false;  ///< use the multipliers passed to solve() (warm_start_init_point)
+  int printLevel = 0;      ///< Ipopt print_level; 0 keeps Ipopt silent
+  std::string linearSolver = "mumps";
+
+  /// Empty when valid, otherwise what is wrong (one sentence per problem).
+  std::string validate() const;
+};
+
+/// Why the solver stopped.
+enum class SolverStatus {
+  kConverged,           ///< optimal (or acceptable) point found
+  kInfeasible,          ///< Ipopt detected local infeasibility
+  kIterationLimit,
+  kTimeLimit,
+  kNumericalFailure,    ///< restoration failure, invalid numbers, step computation error
+  kInvalidProblem,      ///< bad options or an ill-formed problem; nothing was solved
+};
+
+const char* solverStatusName(SolverStatus s);
+
+/// Multipliers that let a later solve start warm.
+struct Multipliers {
+  Eigen::VectorXd constraints;  ///< equalities then inequalities
+  Eigen::VectorXd lowerBounds;
+  Eigen::VectorXd upperBounds;
+};
+
+struct SolverResult {
+  SolverStatus status = SolverStatus::kInvalidProblem;
+  std::string message;  ///< Ipopt's return code name or the validation error
+  Eigen::VectorXd x;    ///< final point (best known when the solver stopped early)
+  double cost = 0.0;    ///< objective at x
+  Violation violation;  ///< constraint violation at x (scaled terms)
+  int iterations = 0;
+  double seconds = 0.0;  ///< wall time of the solve
+  int numVariables = 0, numEqualities = 0, numInequalities = 0, numCostRows = 0;
+  int jacobianNonzeros = 0, hessianNonzeros = 0;
+  Multipliers multipliers;
+
+  /// One line: status, cost, violation, iterations, time.
+  std::string briefReport() const;
+  /// Several lines: the brief report plus problem sizes and the violation maxima.
+  std::string fullReport() const;
+};
+
+/// Solves `problem` from `x0` (clipped into the bounds). With options.warmStart and a
+/// non-null `warm` of matching sizes, Ipopt starts from those multipliers. Never throws for
+/// solver failures; the status says what happened.
+SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
+                   const SolverOptions& options = {}, const Multipliers* warm = nullptr);
+
+}  // namespace corvid::optim

@@ -1,0 +1,263 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lambda_term.hpp"
+#include "optim/finite_difference.hpp"
+#include "optim/solver.hpp"
+
+namespace corvid::optim {
+namespace {
+
+using testing::makeTerm;
+
+// Rosenbrock as sum of squares: r = (10 (y - x^2), 1 - x), minimum 0 at (1, 1).
+Problem rosenbrock() {
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("rosen", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = 10 * (x[1] - x[0] * x[0]);
+                       v[1] = 1 - x[0];
+                       j(0, 0) = -20 * x[0];
+                       j(0, 1) = 10;
+                       j(1, 0) = -1;
+                     },
+                     {{0, 0}, {0, 1}, {1, 0}}),
+            TermKind::kCost);
+  return p;
+}
+
+class BothHessians : public ::testing::TestWithParam<HessianMode> {};
+
+TEST_P(BothHessians, RosenbrockReachesMinimum) {
+  Problem p = rosenbrock();
+  SolverOptions o;
+  o.hessian = GetParam();
+  o.tolerance = 1e-10;
+  o.acceptableTolerance = 1e-10;
+  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], 1.0, 1e-5);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-5);
+  EXPECT_LT(r.cost, 1e-10);
+  EXPECT_GT(r.iterations, 0);
+}
+
+TEST_P(BothHessians, EqualityConstrainedProjection) {
+  // min (x-2)^2 + (y-1)^2  s.t.  x + y = 1  ->  (1, 0), cost 2.
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       v[1] = x[1] - 1;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("line", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] + x[1] - 1;
+                       j(0, 0) = 1;
+                       j(0, 1) = 1;
+                     }),
+            TermKind::kEquality);
+  SolverOptions o;
+  o.hessian = GetParam();
+  SolverResult r = solve(p, Eigen::Vector2d(0, 0), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(r.x[1], 0.0, 1e-6);
+  EXPECT_NEAR(r.cost, 2.0, 1e-6);
+  EXPECT_LT(r.violation.total(), 1e-8);
+}
+
+TEST_P(BothHessians, InequalityHalfPlaneIsActive) {
+  // min (x-2)^2 + (y-2)^2  s.t.  x + y <= 1  ->  (0.5, 0.5), cost 4.5.
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       v[1] = x[1] - 2;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("half", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] + x[1] - 1;
+                       j(0, 0) = 1;
+                       j(0, 1) = 1;
+                     }),
+            TermKind::kInequality);
+  SolverOptions o;
+  o.hessian = GetParam();
+  SolverResult r = solve(p, Eigen::Vector2d(-3, 0.2), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], 0.5, 1e-6);
+  EXPECT_NEAR(r.x[1], 0.5, 1e-6);
+  EXPECT_NEAR(r.cost, 4.5, 1e-6);
+}
+
+TEST_P(BothHessians, LinearInfeasibilityIsDetected) {
+  // x in [0, 1] but x = 2: the restoration phase ends at a stationary point of violation.
+  Problem p;
+  p.addVariable("x", 0.0, 1.0);
+  p.addTerm(makeTerm("two", 1, {0},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       j(0, 0) = 1;
+                     }),
+            TermKind::kEquality);
+  SolverOptions o;
+  o.hessian = GetParam();
+  SolverResult r = solve(p, Eigen::VectorXd::Constant(1, 0.5), o);
+  EXPECT_EQ(r.status, SolverStatus::kInfeasible) << r.fullReport();
+  EXPECT_NEAR(r.violation.equalitySum, 1.0, 1e-4);
+}
+
+// Gauss-Newton ignores constraint curvature, which dominates here (multiplier ~1.8 on a
+// unit circle): only the quasi-Newton Hessian converges reliably on this one.
+TEST(Solver, CurvedInequalityWithLimitedMemory) {
+  // min (x-2)^2 + (y-2)^2  s.t.  x^2 + y^2 <= 1  ->  (1/sqrt2, 1/sqrt2).
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       v[1] = x[1] - 2;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("disc", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
+                       j(0, 0) = 2 * x[0];
+                       j(0, 1) = 2 * x[1];
+                     }),
+            TermKind::kInequality);
+  SolverOptions o;
+  o.hessian = HessianMode::kLimitedMemory;
+  SolverResult r = solve(p, Eigen::Vector2d(0.1, -0.3), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(r.x[1], std::sqrt(0.5), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hessians, BothHessians,
+                         ::testing::Values(HessianMode::kGaussNewton, HessianMode::kLimitedMemory));
+
+TEST(Solver, VariableBoundIsRespected) {
+  Problem p;
+  p.addVariable("x", -1.0, 1.0);
+  p.addTerm(makeTerm("pull", 1, {0},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 3;
+                       j(0, 0) = 1;
+                     }),
+            TermKind::kCost);
+  SolverResult r = solve(p, Eigen::VectorXd::Constant(1, 5.0));
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(r.cost, 4.0, 1e-5);
+}
+
+TEST(Solver, InconsistentEqualityIsInfeasible) {
+  // x^2 + 1 = 0 has no real solution: Ipopt reports local infeasibility.
+  Problem p;
+  p.addVariable("x");
+  p.addTerm(makeTerm("circle", 1, {0},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] * x[0] + 1;
+                       j(0, 0) = 2 * x[0];
+                     }),
+            TermKind::kEquality);
+  p.addTerm(makeTerm("reg", 1, {0},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = 0.1 * x[0];
+                       j(0, 0) = 0.1;
+                     }),
+            TermKind::kCost);
+  SolverOptions o;
+  o.hessian = HessianMode::kLimitedMemory;
+  SolverResult r = solve(p, Eigen::VectorXd::Constant(1, 0.5), o);
+  EXPECT_EQ(r.status, SolverStatus::kInfeasible) << r.fullReport();
+  EXPECT_GT(r.violation.equalitySum, 0.5);
+}
+
+TEST(Solver, IterationLimitIsReported) {
+  Problem p = rosenbrock();
+  SolverOptions o;
+  o.maxIterations = 2;
+  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kIterationLimit) << r.fullReport();
+  EXPECT_EQ(r.iterations, 2);
+}
+
+TEST(Solver, TimeLimitIsReported) {
+  Problem p = rosenbrock();
+  SolverOptions o;
+  o.timeLimit = 1e-9;
+  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kTimeLimit) << r.fullReport();
+}
+
+TEST(Solver, InvalidOptionsAreRejectedWithReason) {
+  SolverOptions o;
+  o.maxIterations = 0;
+  o.tolerance = -1;
+  const std::string why = o.validate();
+  EXPECT_NE(why.find("maxIterations"), std::string::npos);
+  EXPECT_NE(why.find("tolerance"), std::string::npos);
+  SolverResult r = solve(rosenbrock(), Eigen::Vector2d(0, 0), o);
+  EXPECT_EQ(r.status, SolverStatus::kInvalidProblem);
+  EXPECT_EQ(SolverOptions{}.validate(), "");
+}
+
+TEST(Solver, WarmStartFromSolutionNeedsFewIterations) {
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       v[1] = x[1] - 2;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("disc", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
+                       j(0, 0) = 2 * x[0];
+                       j(0, 1) = 2 * x[1];
+                     }),
+            TermKind::kInequality);
+  SolverOptions o;
+  o.hessian = HessianMode::kLimitedMemory;
+  SolverResult cold = solve(p, Eigen::Vector2d(-0.5, 0.2), o);
+  ASSERT_EQ(cold.status, SolverStatus::kConverged);
+  o.warmStart = true;
+  o.muInit = 1e-6;
+  SolverResult warm = solve(p, cold.x, o, &cold.multipliers);
+  ASSERT_EQ(warm.status, SolverStatus::kConverged) << warm.fullReport();
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_NEAR(warm.x[0], std::sqrt(0.5), 1e-6);
+}
+
+TEST(Solver, ReportsNameStatusAndSizes) {
+  SolverResult r = solve(rosenbrock(), Eigen::Vector2d(0, 0));
+  EXPECT_EQ(r.briefReport().rfind("converged", 0), 0u);
+  EXPECT_NE(r.fullReport().find("variables 2"), std::string::npos);
+  EXPECT_EQ(r.hessianNonzeros, 3);
+  EXPECT_EQ(r.jacobianNonzeros, 0);
+}
+
+}  // namespace
+}  // namespace corvid::optim
