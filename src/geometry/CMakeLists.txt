@@ -1,0 +1,7 @@
+# corvid_geometry: scene model (frames, joints, shapes), kinematic switches, forward
+# kinematics and Jacobians.
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(corvid_geometry
+  pose.cpp shape.cpp joint.cpp frame.cpp scene.cpp scene_state.cpp kinematic_switch.cpp)
+target_include_directories(corvid_geometry PUBLIC ${CORVID_SOURCE_DIR}/src)
+target_link_libraries(corvid_geometry PUBLIC Eigen3::Eigen)
