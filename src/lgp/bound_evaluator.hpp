@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// What the tree search needs from the path optimisation: the feasibility and cost of a
+/// skeleton at one bound level. The search owns one BoundWorker per thread (one scene state
+/// per thread); a worker's result must depend only on the job, never on earlier jobs, so
+/// that the search is deterministic for a given seed.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "lgp/trajectory.hpp"
+#include "pathopt/skeleton.hpp"
+
+namespace corvid::lgp {
+
+struct BoundOutcome {
+  bool feasible = false;
+  double cost = 0;
+  double eqViolation = 0;
+  double ineqViolation = 0;
+  int iterations = 0;
+  double seconds = 0;      ///< wall time of the solve
+  std::string status;      ///< e.g. "converged", "infeasible", "time-limit", "error: ..."
+  /// The path as a user file; set for feasible P3 outcomes.
+  std::shared_ptr<const Trajectory> trajectory;
+  /// Evaluator-specific data handed to the next level of the same node (e.g. the P2
+  /// keyframes that initialise P3).
+  std::shared_ptr<const void> warmStart;
+};
+
+struct BoundJob {
+  const pathopt::Skeleton* skeleton = nullptr;
+  pathopt::BoundLevel level = pathopt::BoundLevel::kPose;
+  std::uint64_t seed = 0;
+  const BoundOutcome* previous = nullptr;  ///< this node's outcome one level lower, if any
+  double timeLimit = 0;                    ///< seconds; 0 = none
+};
+
+class BoundWorker {
+ public:
+  virtual ~BoundWorker() = default;
+  virtual BoundOutcome evaluate(const BoundJob& job) = 0;
+};
+
+class BoundEvaluator {
+ public:
+  virtual ~BoundEvaluator() = default;
+  /// A worker with its own state; called once per search thread.
+  virtual std::unique_ptr<BoundWorker> makeWorker() const = 0;
+};
+
+}  // namespace corvid::lgp

@@ -1,0 +1,395 @@
+#include "lgp/mbts.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <set>
+#include <thread>
+
+#include "lgp/symbolic_state.hpp"
+
+namespace corvid::lgp {
+
+const char* searchStatusName(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::kSolutions: return "solutions";
+    case SearchStatus::kTimeLimit: return "time-limit";
+    case SearchStatus::kExhausted: return "exhausted";
+    case SearchStatus::kNodeLimit: return "node-limit";
+  }
+  return "unknown";
+}
+
+std::vector<int> SearchResult::ranking() const {
+  std::vector<int> r(solutions.size());
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = static_cast<int>(i);
+  std::stable_sort(r.begin(), r.end(),
+                   [&](int a, int b) { return solutions[a].cost < solutions[b].cost; });
+  return r;
+}
+
+std::string skeletonText(const pathopt::Skeleton& s) {
+  std::string out;
+  for (const auto& st : s.steps) {
+    if (!out.empty()) out += ' ';
+    out += "(" + st.action;
+    for (const auto& a : st.args) out += " " + a;
+    out += ")";
+  }
+  return out;
+}
+
+namespace {
+
+enum class Mark { kUnknown, kFeasible, kInfeasible };
+
+struct Node {
+  int id = 0;
+  int parent = -1;
+  task::OperatorId op = -1;
+  int depth = 0;
+  SymbolicState state;
+  std::vector<task::OperatorId> infeasible;  ///< sorted: actions known infeasible here
+  std::vector<int> children;
+  double symCost = 0;
+  bool terminal = false;
+  bool dead = false;
+  Mark mark[3] = {Mark::kUnknown, Mark::kUnknown, Mark::kUnknown};
+  double cost[3] = {0, 0, 0};
+  std::shared_ptr<BoundOutcome> outcome[3];
+};
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+using Queue = std::set<std::pair<double, int>>;
+
+class Search {
+ public:
+  Search(const LgpTask& task, const BoundEvaluator& ev, const SearchOptions& opt,
+         const SolutionCallback& cb)
+      : task_(task), evaluator_(ev), opt_(opt), onSolution_(cb) {
+    int n = opt.threads > 0 ? opt.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    for (int i = 0; i < n; ++i) workers_.push_back(evaluator_.makeWorker());
+    buildFrameIndex();
+  }
+
+  SearchResult run() {
+    start_ = std::chrono::steady_clock::now();
+    Node root;
+    root.state = initialState(task_.symbolic);
+    root.mark[0] = Mark::kFeasible;
+    root.terminal = isGoal(task_.symbolic, root.state);
+    nodes_.push_back(std::move(root));
+    result_.stats.nodes = 1;
+    if (!nodes_[0].terminal) expandQueue_.insert({0.0, 0});
+
+    for (;;) {
+      if (elapsed() >= opt_.timeLimit) {
+        result_.status = SearchStatus::kTimeLimit;
+        break;
+      }
+      std::vector<int> batch;
+      pathopt::BoundLevel level;
+      if (!p3_.empty()) {
+        level = pathopt::BoundLevel::kPath;
+        batch = take(p3_, opt_.batchP3, 2);
+      } else if (!p2_.empty()) {
+        level = pathopt::BoundLevel::kSequence;
+        batch = take(p2_, opt_.batchP2, 1);
+      } else {
+        level = pathopt::BoundLevel::kPose;
+        while (static_cast<int>(liveCount(p1_)) < opt_.batchP1 && !expandQueue_.empty() &&
+               result_.stats.nodes < opt_.maxNodes) {
+          int n = expandQueue_.begin()->second;
+          expandQueue_.erase(expandQueue_.begin());
+          if (!nodes_[n].dead) expand(n);
+        }
+        batch = take(p1_, opt_.batchP1, 0);
+      }
+      if (batch.empty()) {
+        if (p1_.empty() && p2_.empty() && p3_.empty()) {
+          result_.status = result_.stats.nodes >= opt_.maxNodes ? SearchStatus::kNodeLimit
+                                                                : SearchStatus::kExhausted;
+          break;
+        }
+        continue;
+      }
+      evaluate(batch, level);
+      progress(false);
+      if (static_cast<int>(result_.solutions.size()) >= opt_.solutions) {
+        result_.status = SearchStatus::kSolutions;
+        break;
+      }
+    }
+    result_.stats.elapsed = elapsed();
+    progress(true);
+    return std::move(result_);
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  static std::size_t liveCount(const Queue& q) { return q.size(); }
+
+  std::vector<int> take(Queue& q, int count, int levelIndex) {
+    std::vector<int> out;
+    while (!q.empty() && static_cast<int>(out.size()) < count) {
+      int n = q.begin()->second;
+      q.erase(q.begin());
+      if (nodes_[n].dead || nodes_[n].mark[levelIndex] != Mark::kUnknown) continue;
+      out.push_back(n);
+    }
+    return out;
+  }
+
+  void buildFrameIndex() {
+    std::map<std::string, int> index;
+    related_.resize(task_.relatedFrames.size());
+    for (std::size_t op = 0; op < task_.relatedFrames.size(); ++op) {
+      for (const auto& f : task_.relatedFrames[op]) {
+        auto it = index.emplace(f, static_cast<int>(index.size())).first;
+        related_[op].push_back(it->second);
+      }
+      std::sort(related_[op].begin(), related_[op].end());
+    }
+  }
+
+  bool touches(task::OperatorId a, task::OperatorId b) const {
+    if (a < 0 || b < 0) return false;
+    const auto& x = related_[a];
+    const auto& y = related_[b];
+    std::size_t i = 0, j = 0;
+    while (i < x.size() && j < y.size()) {
+      if (x[i] == y[j]) return true;
+      if (x[i] < y[j]) ++i; else ++j;
+    }
+    return false;
+  }
+
+  static bool contains(const std::vector<task::OperatorId>& v, task::OperatorId op) {
+    return std::binary_search(v.begin(), v.end(), op);
+  }
+
+  void expand(int n) {
+    ++result_.stats.expanded;
+    const task::GroundTask& g = task_.symbolic;
+    for (task::OperatorId op = 0; op < g.numOperators(); ++op) {
+      if (result_.stats.nodes >= opt_.maxNodes) break;
+      const Node& parent = nodes_[n];
+      if (!applicable(g, parent.state, op)) continue;
+      if (contains(parent.infeasible, op)) {
+        ++result_.stats.generalisedPruned;
+        continue;
+      }
+      SymbolicState next = successor(g, parent.state, op);
+      bool goal = isGoal(g, next);
+      if (parent.depth + 1 >= opt_.maxDepth && !goal) continue;
+      Node child;
+      child.id = static_cast<int>(nodes_.size());
+      child.parent = n;
+      child.op = op;
+      child.depth = parent.depth + 1;
+      child.state = std::move(next);
+      child.terminal = goal;
+      child.symCost = parent.symCost + task_.stepCost[op];
+      for (auto lit : parent.infeasible)
+        if (!touches(op, lit)) child.infeasible.push_back(lit);
+      double priority = parent.cost[0] + child.symCost;
+      nodes_[n].children.push_back(child.id);
+      p1_.insert({priority, child.id});
+      nodes_.push_back(std::move(child));
+      ++result_.stats.nodes;
+    }
+  }
+
+  pathopt::Skeleton skeletonOf(int n, std::vector<task::OperatorId>* ops = nullptr) const {
+    std::vector<task::OperatorId> chain;
+    for (int m = n; m > 0; m = nodes_[m].parent) chain.push_back(nodes_[m].op);
+    std::reverse(chain.begin(), chain.end());
+    pathopt::Skeleton s;
+    for (auto op : chain) s.steps.push_back(task_.steps[op]);
+    if (ops) *ops = chain;
+    return s;
+  }
+
+  void evaluate(const std::vector<int>& batch, pathopt::BoundLevel level) {
+    const int li = static_cast<int>(level) - 1;
+    std::vector<pathopt::Skeleton> skeletons;
+    std::vector<BoundOutcome> outcomes(batch.size());
+    std::vector<BoundJob> jobs(batch.size());
+    for (int n : batch) skeletons.push_back(skeletonOf(n));
+    double remaining = std::max(0.0, opt_.timeLimit - elapsed());
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const Node& node = nodes_[batch[i]];
+      jobs[i].skeleton = &skeletons[i];
+      jobs[i].level = level;
+      jobs[i].seed = mix(opt_.seed ^ mix(static_cast<std::uint64_t>(node.id) * 4 + li));
+      jobs[i].previous = li > 0 && node.outcome[li - 1] ? node.outcome[li - 1].get() : nullptr;
+      jobs[i].timeLimit = remaining;
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&](BoundWorker* w) {
+      for (std::size_t i = next++; i < jobs.size(); i = next++) {
+        try {
+          outcomes[i] = w->evaluate(jobs[i]);
+        } catch (const std::exception& e) {
+          outcomes[i] = BoundOutcome{};
+          outcomes[i].status = std::string("error: ") + e.what();
+        }
+      }
+    };
+    std::size_t nThreads = std::min(workers_.size(), jobs.size());
+    if (nThreads <= 1) {
+      work(workers_[0].get());
+    } else {
+      std::vector<std::thread> threads;
+      for (std::size_t t = 0; t < nThreads; ++t) threads.emplace_back(work, workers_[t].get());
+      for (auto& t : threads) t.join();
+    }
+    for (std::size_t i = 0; i < batch.size(); ++i) merge(batch[i], li, skeletons[i], outcomes[i]);
+  }
+
+  void merge(int n, int li, const pathopt::Skeleton& sk, BoundOutcome& o) {
+    BoundRecord r;
+    r.node = n;
+    r.skeleton = skeletonText(sk);
+    r.level = li + 1;
+    r.feasible = o.feasible;
+    r.cost = o.cost;
+    r.eqViolation = o.eqViolation;
+    r.ineqViolation = o.ineqViolation;
+    r.iterations = o.iterations;
+    r.seconds = o.seconds;
+    r.time = elapsed();
+    r.status = o.status;
+    result_.records.push_back(r);
+    ++result_.stats.bounds[li];
+    result_.stats.boundSeconds[li] += o.seconds;
+
+    Node& node = nodes_[n];
+    if (node.dead) return;
+    if (!o.feasible) {
+      ++result_.stats.infeasible[li];
+      node.mark[li] = Mark::kInfeasible;
+      kill(n);
+      if (li == 0 && opt_.generalise) generalise(n);
+      return;
+    }
+    node.mark[li] = Mark::kFeasible;
+    node.cost[li] = o.cost;
+    node.outcome[li] = std::make_shared<BoundOutcome>(std::move(o));
+    const double priority = node.cost[li] + node.symCost;
+    if (li == 0) {
+      if (node.terminal) p2_.insert({priority, n});
+      else expandQueue_.insert({priority, n});
+    } else if (li == 1) {
+      p3_.insert({priority, n});
+    } else {
+      Solution s;
+      s.node = n;
+      s.time = r.time;
+      s.cost = node.cost[2];
+      s.symbolicCost = node.symCost;
+      for (int k = 0; k < 3; ++k) s.boundCost[k] = node.cost[k];
+      s.skeleton = skeletonOf(n, &s.operators);
+      s.trajectory = node.outcome[2]->trajectory;
+      result_.solutions.push_back(std::move(s));
+      if (onSolution_) onSolution_(result_, static_cast<int>(result_.solutions.size()) - 1);
+    }
+  }
+
+  void kill(int n) {
+    std::vector<int> stack{n};
+    while (!stack.empty()) {
+      int m = stack.back();
+      stack.pop_back();
+      nodes_[m].dead = true;
+      for (int c : nodes_[m].children) stack.push_back(c);
+    }
+  }
+
+  /// The original's INFEASIBLE literal: at the nearest ancestor whose action touched one of
+  /// the failed action's frames (or the root), valid in its subtree until another action
+  /// touches those frames; unevaluated nodes of the same action there are cut.
+  void generalise(int failed) {
+    const task::OperatorId lit = nodes_[failed].op;
+    int anchor = nodes_[failed].parent;
+    while (anchor > 0 && !touches(nodes_[anchor].op, lit)) anchor = nodes_[anchor].parent;
+    if (anchor < 0) anchor = 0;
+    std::vector<int> stack{anchor};
+    while (!stack.empty()) {
+      int m = stack.back();
+      stack.pop_back();
+      Node& node = nodes_[m];
+      auto& inf = node.infeasible;
+      if (!contains(inf, lit)) inf.insert(std::lower_bound(inf.begin(), inf.end(), lit), lit);
+      for (int c : node.children) {
+        Node& child = nodes_[c];
+        if (child.op == lit) {
+          if (!child.dead && child.mark[0] == Mark::kUnknown) {
+            kill(c);
+            ++result_.stats.generalisedPruned;
+          }
+          continue;
+        }
+        if (!touches(child.op, lit)) stack.push_back(c);
+      }
+    }
+  }
+
+  void progress(bool final) {
+    if (!opt_.progress) return;
+    double t = elapsed();
+    if (!final && t - lastProgress_ < opt_.progressInterval) return;
+    lastProgress_ = t;
+    const auto& s = result_.stats;
+    double best = 0;
+    for (const auto& sol : result_.solutions)
+      if (best == 0 || sol.cost < best) best = sol.cost;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "mbts %7.2fs | tree %lld nodes, %lld expanded | P1 %lld (%lld infeasible) "
+                  "P2 %lld (%lld) P3 %lld (%lld) | solutions %zu",
+                  t, s.nodes, s.expanded, s.bounds[0], s.infeasible[0], s.bounds[1],
+                  s.infeasible[1], s.bounds[2], s.infeasible[2], result_.solutions.size());
+    *opt_.progress << line;
+    if (!result_.solutions.empty()) {
+      std::snprintf(line, sizeof line, ", best %.4g", best);
+      *opt_.progress << line;
+    }
+    *opt_.progress << "\n" << std::flush;
+  }
+
+  const LgpTask& task_;
+  const BoundEvaluator& evaluator_;
+  SearchOptions opt_;
+  SolutionCallback onSolution_;
+  std::vector<std::unique_ptr<BoundWorker>> workers_;
+  std::vector<std::vector<int>> related_;
+  std::vector<Node> nodes_;
+  Queue expandQueue_, p1_, p2_, p3_;
+  SearchResult result_;
+  std::chrono::steady_clock::time_point start_;
+  double lastProgress_ = -1e9;
+};
+
+}  // namespace
+
+SearchResult solveMbts(const LgpTask& task, const BoundEvaluator& evaluator,
+                       const SearchOptions& options, const SolutionCallback& onSolution) {
+  Search s(task, evaluator, options, onSolution);
+  return s.run();
+}
+
+}  // namespace corvid::lgp

@@ -1,0 +1,1 @@
+corvid_add_test(test_lgp_mbts SOURCES test_mbts.cpp LIBS corvid_lgp)

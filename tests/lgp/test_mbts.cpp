@@ -1,0 +1,225 @@
+// Search logic of MBTS against a deterministic evaluator: pruning, generalisation of
+// infeasibility, ordering, N solutions, determinism across thread counts.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "lgp/mbts.hpp"
+
+namespace corvid::lgp {
+namespace {
+
+using pathopt::BoundLevel;
+
+/// Two grippers g, h; a tool; a ball out of reach until the tool pulls it.
+/// Facts: 0 tool-held, 1 ball-near, 2 ball-held, 3 g-busy.
+LgpTask makeTask() {
+  LgpTask t;
+  auto& g = t.symbolic;
+  for (const char* f : {"tool-held", "ball-near", "ball-held", "g-busy"})
+    g.facts.push_back({f, {}, false});
+  auto op = [&](std::string name, std::vector<std::string> args,
+                std::vector<task::Literal> pre, std::vector<task::FactId> add) {
+    task::Operator o;
+    o.name = name;
+    o.args = args;
+    o.precondition = pre;
+    for (auto f : add) o.effects.push_back({{}, f, false});
+    g.operators.push_back(o);
+    pathopt::SkeletonStep s;
+    s.action = name;
+    s.args = args;
+    t.steps.push_back(s);
+    t.relatedFrames.push_back(args);
+    t.stepCost.push_back(0.1);
+  };
+  op("grasp", {"h", "tool"}, {{0, true}}, {0});               // 0
+  op("pull", {"tool", "ball"}, {{0, false}, {1, true}}, {1});  // 1
+  op("grasp", {"g", "ball"}, {{2, true}, {3, true}}, {2, 3});  // 2
+  op("wave", {"h"}, {}, {});                                   // 3
+  g.goal = {{2, false}};
+  t.goalText = {"(ball-held)"};
+  return t;
+}
+
+/// grasp g ball is feasible only after the pull; cost = 1 per step plus a per-level offset,
+/// plus a seed-dependent jitter at P3 (so that determinism tests see the seed).
+class TableEvaluator : public BoundEvaluator {
+ public:
+  struct Log {
+    std::mutex mutex;
+    std::multiset<std::string> calls;
+  };
+  explicit TableEvaluator(Log* log = nullptr) : log_(log) {}
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      Log* log;
+      explicit W(Log* l) : log(l) {}
+      BoundOutcome evaluate(const BoundJob& job) override {
+        const auto& steps = job.skeleton->steps;
+        std::string text = skeletonText(*job.skeleton);
+        if (log) {
+          std::lock_guard<std::mutex> lock(log->mutex);
+          log->calls.insert(std::to_string(static_cast<int>(job.level)) + " " + text);
+        }
+        BoundOutcome o;
+        bool pulled = false;
+        o.feasible = true;
+        for (const auto& s : steps) {
+          if (s.action == "pull") pulled = true;
+          if (s.action == "grasp" && s.args[1] == "ball" && !pulled) o.feasible = false;
+        }
+        o.cost = static_cast<double>(steps.size());
+        for (const auto& s : steps)
+          if (s.action == "wave") o.cost += 5;
+        o.cost += 0.01 * static_cast<int>(job.level);
+        if (job.level == BoundLevel::kPath) o.cost += 1e-6 * static_cast<double>(job.seed % 1000);
+        o.status = o.feasible ? "converged" : "infeasible";
+        return o;
+      }
+    };
+    return std::make_unique<W>(log_);
+  }
+
+ private:
+  Log* log_;
+};
+
+SearchOptions quietOptions() {
+  SearchOptions o;
+  o.timeLimit = 30;
+  o.maxDepth = 4;
+  o.threads = 1;
+  return o;
+}
+
+TEST(Mbts, FindsThePullSkeletonFirst) {
+  LgpTask t = makeTask();
+  TableEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.solutions = 1;
+  SearchResult r = solveMbts(t, ev, o);
+  ASSERT_EQ(r.status, SearchStatus::kSolutions);
+  ASSERT_EQ(r.solutions.size(), 1u);
+  EXPECT_EQ(skeletonText(r.solutions[0].skeleton), "(grasp h tool) (pull tool ball) (grasp g ball)");
+  EXPECT_NEAR(r.solutions[0].cost, 3.03, 1e-3);
+  EXPECT_NEAR(r.solutions[0].boundCost[0], 3.01, 1e-9);
+  EXPECT_NEAR(r.solutions[0].boundCost[1], 3.02, 1e-9);
+  EXPECT_NEAR(r.solutions[0].symbolicCost, 0.3, 1e-9);
+}
+
+TEST(Mbts, InfeasibleP1PrunesSubtreeAndStopsBeforeP2) {
+  LgpTask t = makeTask();
+  TableEvaluator::Log log;
+  TableEvaluator ev(&log);
+  SearchOptions o = quietOptions();
+  o.solutions = 100;
+  SearchResult r = solveMbts(t, ev, o);
+  EXPECT_EQ(r.status, SearchStatus::kExhausted);
+  // A terminal that failed P1 never reaches P2.
+  EXPECT_EQ(log.calls.count("1 (grasp g ball)"), 1u);
+  EXPECT_EQ(log.calls.count("2 (grasp g ball)"), 0u);
+  for (const auto& rec : r.records) {
+    if (rec.level > 1) EXPECT_NE(rec.skeleton.find("pull"), std::string::npos) << rec.skeleton;
+  }
+}
+
+TEST(Mbts, InfeasibilityGeneralisesToSiblingsUntilAFrameIsTouched) {
+  LgpTask t = makeTask();
+  TableEvaluator::Log withLog, withoutLog;
+  SearchOptions o = quietOptions();
+  o.solutions = 100;
+  SearchResult with = solveMbts(t, TableEvaluator(&withLog), o);
+  o.generalise = false;
+  SearchResult without = solveMbts(t, TableEvaluator(&withoutLog), o);
+  // (grasp h tool) touches neither g nor ball: the literal from the root cuts the grasp there.
+  EXPECT_EQ(withLog.calls.count("1 (grasp h tool) (grasp g ball)"), 0u);
+  EXPECT_EQ(withoutLog.calls.count("1 (grasp h tool) (grasp g ball)"), 1u);
+  EXPECT_EQ(withLog.calls.count("1 (wave h) (grasp g ball)"), 0u);
+  // The pull touches the ball: the literal ends there and the grasp is evaluated (feasible).
+  EXPECT_EQ(withLog.calls.count("1 (grasp h tool) (pull tool ball) (grasp g ball)"), 1u);
+  EXPECT_GT(with.stats.generalisedPruned, 0);
+  EXPECT_EQ(without.stats.generalisedPruned, 0);
+  EXPECT_LT(with.stats.bounds[0], without.stats.bounds[0]);
+  EXPECT_EQ(with.solutions.size(), without.solutions.size());
+}
+
+TEST(Mbts, CollectsNSolutionsRankedByCost) {
+  LgpTask t = makeTask();
+  TableEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.solutions = 3;
+  SearchResult r = solveMbts(t, ev, o);
+  ASSERT_EQ(r.status, SearchStatus::kSolutions);
+  ASSERT_EQ(r.solutions.size(), 3u);
+  std::set<std::string> distinct;
+  for (const auto& s : r.solutions) distinct.insert(skeletonText(s.skeleton));
+  EXPECT_EQ(distinct.size(), 3u);
+  auto rank = r.ranking();
+  for (std::size_t i = 1; i < rank.size(); ++i)
+    EXPECT_LE(r.solutions[rank[i - 1]].cost, r.solutions[rank[i]].cost);
+  EXPECT_EQ(skeletonText(r.solutions[rank[0]].skeleton),
+            "(grasp h tool) (pull tool ball) (grasp g ball)");
+  for (std::size_t i = 1; i < r.solutions.size(); ++i)
+    EXPECT_LE(r.solutions[i - 1].time, r.solutions[i].time);
+}
+
+TEST(Mbts, ExhaustsTheDepthLimitedTree) {
+  LgpTask t = makeTask();
+  TableEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.solutions = 1000;
+  o.maxDepth = 4;
+  SearchResult r = solveMbts(t, ev, o);
+  EXPECT_EQ(r.status, SearchStatus::kExhausted);
+  // Goal skeletons of length <= 4 containing grasp h tool, pull, grasp g ball in order, plus
+  // at most one wave anywhere (before the final grasp): 1 + 3 = 4.
+  EXPECT_EQ(r.solutions.size(), 4u);
+  for (const auto& s : r.solutions) EXPECT_LE(s.skeleton.steps.size(), 4u);
+}
+
+TEST(Mbts, DeterministicAcrossThreadCounts) {
+  LgpTask t = makeTask();
+  std::vector<std::string> runs;
+  for (int threads : {1, 2, 4}) {
+    TableEvaluator ev;
+    SearchOptions o = quietOptions();
+    o.solutions = 4;
+    o.threads = threads;
+    o.seed = 7;
+    SearchResult r = solveMbts(t, ev, o);
+    std::string trace;
+    for (const auto& rec : r.records)
+      trace += std::to_string(rec.level) + rec.skeleton + (rec.feasible ? "+" : "-") +
+               std::to_string(rec.cost) + "\n";
+    for (const auto& s : r.solutions) trace += "S" + skeletonText(s.skeleton) + std::to_string(s.cost);
+    runs.push_back(trace);
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_EQ(runs[0], runs[2]);
+
+  TableEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.solutions = 4;
+  o.seed = 8;
+  SearchResult other = solveMbts(t, ev, o);
+  std::string trace;
+  for (const auto& s : other.solutions) trace += "S" + skeletonText(s.skeleton) + std::to_string(s.cost);
+  EXPECT_EQ(runs[0].find(trace), std::string::npos) << "the seed reaches the evaluator";
+}
+
+TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
+  LgpTask t = makeTask();
+  TableEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.timeLimit = 0;
+  SearchResult r = solveMbts(t, ev, o);
+  EXPECT_EQ(r.status, SearchStatus::kTimeLimit);
+  EXPECT_TRUE(r.records.empty());
+}
+
+}  // namespace
+}  // namespace corvid::lgp
