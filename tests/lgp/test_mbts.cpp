@@ -123,7 +123,9 @@ TEST(Mbts, InfeasibleP1PrunesSubtreeAndStopsBeforeP2) {
   EXPECT_EQ(log.calls.count("1 (grasp g ball)"), 1u);
   EXPECT_EQ(log.calls.count("2 (grasp g ball)"), 0u);
   for (const auto& rec : r.records) {
-    if (rec.level > 1) EXPECT_NE(rec.skeleton.find("pull"), std::string::npos) << rec.skeleton;
+    if (rec.level > 1) {
+      EXPECT_NE(rec.skeleton.find("pull"), std::string::npos) << rec.skeleton;
+    }
   }
 }
 
