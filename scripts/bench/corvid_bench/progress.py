@@ -1,0 +1,75 @@
+"""The progress bar on stderr: runs done, running, failed and an estimate of time left."""
+
+import time
+
+from .exit_codes import FAILED_STATUSES
+
+
+def _clock(seconds):
+    seconds = int(round(seconds))
+    h, rest = divmod(seconds, 3600)
+    m, s = divmod(rest, 60)
+    return "%d:%02d:%02d" % (h, m, s) if h else "%d:%02d" % (m, s)
+
+
+class Progress:
+    def __init__(self, total, done, jobs, time_limit, stream, quiet=False, width=30):
+        self.total, self.done, self.jobs = total, done, jobs
+        self.time_limit = time_limit
+        self.stream, self.quiet, self.width = stream, quiet, width
+        self.failed = 0
+        self.durations = []
+        self.start = time.monotonic()
+        self.tty = hasattr(stream, "isatty") and stream.isatty()
+        self.last_line = ""
+        self.last_print = 0.0
+
+    def finished(self, record):
+        self.done += 1
+        self.durations.append(record["wall_time"])
+        if record["status"] in FAILED_STATUSES:
+            self.failed += 1
+            if not self.quiet:
+                self._emit("run %s: %s (exit %s)" % (record["run_id"], record["status"],
+                                                     record["exit_code"]), final=True)
+
+    def eta_seconds(self, running):
+        remaining = self.total - self.done
+        if remaining <= 0:
+            return 0.0
+        if not self.durations:
+            return None
+        mean = sum(self.durations) / len(self.durations)
+        return remaining * mean / max(1, min(self.jobs, remaining))
+
+    def line(self, running):
+        frac = self.done / self.total if self.total else 1.0
+        filled = int(round(frac * self.width))
+        eta = self.eta_seconds(running)
+        return "[%s%s] %d/%d done, %d running, %d failed, %s left" % (
+            "#" * filled, "." * (self.width - filled), self.done, self.total, running,
+            self.failed, "?" if eta is None else "~" + _clock(eta))
+
+    def show(self, running):
+        if self.quiet:
+            return
+        text = self.line(running)
+        now = time.monotonic()
+        if text == self.last_line and (self.tty or now - self.last_print < 10):
+            return
+        if not self.tty and now - self.last_print < 2 and self.done < self.total:
+            return
+        self.last_line, self.last_print = text, now
+        self._emit(text)
+
+    def _emit(self, text, final=False):
+        if self.tty:
+            self.stream.write("\r\033[K" + text + ("\n" if final else ""))
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+    def close(self):
+        if not self.quiet:
+            self._emit(self.line(0) + " (%s elapsed)" % _clock(time.monotonic() - self.start),
+                       final=True)

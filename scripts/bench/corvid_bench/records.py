@@ -1,0 +1,162 @@
+"""One JSON record per run, written atomically; a run is finished only when its record
+exists. Also the parsers that turn a run's outputs into record fields."""
+
+import glob
+import json
+import os
+import re
+import tempfile
+
+RECORD_FORMAT = "corvid-bench-record/1"
+
+
+def write_atomic(path, text):
+    """Writes `text` to `path` via a temporary file in the same folder and a rename, so a
+    reader (or a resumed suite) never sees a half-written file."""
+    folder = os.path.dirname(path) or "."
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def record_path(out_dir, run_id):
+    return os.path.join(out_dir, "runs", run_id + ".json")
+
+
+def load_record(path):
+    try:
+        with open(path) as f:
+            record = json.load(f)
+    except (OSError, ValueError):
+        return None
+    return record if record.get("format") == RECORD_FORMAT else None
+
+
+def save_record(out_dir, record):
+    write_atomic(record_path(out_dir, record["run_id"]), json.dumps(record, indent=1) + "\n")
+
+
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_STAT_LINE = re.compile(r"^\s*([A-Za-z][A-Za-z0-9 _/()-]*?)\s*[:=]\s*(" + _NUMBER +
+                        r")\s*([A-Za-z%/]*)\s*[.,;]?\s*$")
+_FD_LINE = re.compile(r"^\s*(Expanded|Generated|Evaluated|Reopened)\s+(\d+)\s+state", re.I)
+
+
+def parse_statistics(text):
+    """Numeric statistics printed by a planner, as {normalised_name: number}. Accepts
+    `name: value [unit]`, `name = value` and Fast Downward's `Expanded N state(s).`; a unit
+    is appended to the name (`time_s`) unless it is empty."""
+    stats = {}
+    for line in text.splitlines():
+        m = _FD_LINE.match(line)
+        if m:
+            stats[m.group(1).lower()] = int(m.group(2))
+            continue
+        m = _STAT_LINE.match(line)
+        if not m:
+            continue
+        name = re.sub(r"[^a-z0-9]+", "_", m.group(1).lower()).strip("_")
+        unit = re.sub(r"[^a-z0-9]+", "", m.group(3).lower())
+        if unit:
+            name = name + "_" + unit
+        value = float(m.group(2))
+        stats[name] = int(value) if value.is_integer() and "." not in m.group(2) else value
+    return stats
+
+
+def pick(stats, *names):
+    """The first statistic present among `names` (exact normalised names)."""
+    for n in names:
+        if n in stats:
+            return stats[n]
+    return None
+
+
+def find_plan_file(plan_file):
+    """The plan an anytime planner wrote last: F.N with the largest N if any, else F."""
+    numbered = []
+    for p in glob.glob(glob.escape(plan_file) + ".*"):
+        suffix = p[len(plan_file) + 1:]
+        if suffix.isdigit():
+            numbered.append((int(suffix), p))
+    if numbered:
+        return max(numbered)[1]
+    return plan_file if os.path.isfile(plan_file) else None
+
+
+def parse_plan(path):
+    """(plan length, cost) of an IPC plan file; the cost is the `; cost = C` comment, or the
+    length when the file has none."""
+    length, cost = 0, None
+    with open(path) as f:
+        for line in f:
+            s = line.strip()
+            if s.startswith("("):
+                length += 1
+            elif s.startswith(";"):
+                m = re.search(r"cost\s*=\s*(" + _NUMBER + ")", s)
+                if m:
+                    cost = float(m.group(1))
+    return length, (cost if cost is not None else float(length))
+
+
+def _level(value):
+    text = str(value).upper()
+    return text if text.startswith("P") else "P" + text
+
+
+def parse_lgp_summary(path):
+    """The parts of an LGP summary.json that the reports use: solutions over time (with the
+    P2 cost of the same skeleton, for the dotted lines of the cost-over-time plot) and the
+    bound evaluations aggregated by level, skeleton depth and feasibility."""
+    with open(path) as f:
+        summary = json.load(f)
+    evaluations = summary.get("evaluations") or summary.get("bounds") or []
+    p2_cost = {}
+    groups = {}
+    for e in evaluations:
+        level = _level(e.get("level", "?"))
+        skeleton = e.get("skeleton") or []
+        depth = len(skeleton) if isinstance(skeleton, list) else 0
+        feasible = bool(e.get("feasible"))
+        seconds = float(e.get("seconds", e.get("time", 0.0)) or 0.0)
+        g = groups.setdefault((level, depth, feasible), [0, 0.0])
+        g[0] += 1
+        g[1] += seconds
+        if level == "P2" and feasible and e.get("cost") is not None:
+            key = json.dumps(skeleton, sort_keys=True)
+            p2_cost[key] = min(float(e["cost"]), p2_cost.get(key, float("inf")))
+    solutions = []
+    for s in summary.get("solutions") or []:
+        key = json.dumps(s.get("skeleton") or [], sort_keys=True)
+        solutions.append({"time": float(s.get("time", 0.0)), "cost": float(s.get("cost")),
+                          "p2_cost": p2_cost.get(key), "skeleton": s.get("skeleton")})
+    bound_times = [{"level": k[0], "depth": k[1], "feasible": k[2], "count": v[0],
+                    "seconds": v[1]} for k, v in sorted(groups.items())]
+    levels = {}
+    for b in bound_times:
+        lv = levels.setdefault(b["level"], {"count": 0, "feasible": 0, "seconds": 0.0})
+        lv["count"] += b["count"]
+        lv["seconds"] += b["seconds"]
+        if b["feasible"]:
+            lv["feasible"] += b["count"]
+    for lv in levels.values():
+        lv["mean_seconds"] = lv["seconds"] / lv["count"] if lv["count"] else None
+    costs = [s["cost"] for s in solutions]
+    return {
+        "num_solutions": len(solutions),
+        "first_solution_time": solutions[0]["time"] if solutions else None,
+        "best_cost": min(costs) if costs else None,
+        "solutions": solutions,
+        "bounds": levels,
+        "bound_times": bound_times,
+    }
