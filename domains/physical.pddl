@@ -13,7 +13,8 @@
 ; (dynFree C) a free flight joint from the world to C; (push X Y Z): X pushes Y along a
 ; straight line on Z.
 (define (domain physical)
-  (:requirements :strips :negative-preconditions :equality :conditional-effects)
+  (:requirements :strips :negative-preconditions :equality :conditional-effects
+                 :universal-preconditions)
   (:predicates
     (gripper ?x) (object ?x) (table ?x) (pusher ?x) (partOf ?x ?y)
     (on ?x ?y) (busy ?x) (animate ?x) (held ?x) (grasped ?x ?y)
@@ -21,14 +22,17 @@
     (touch ?x ?y) (impulse ?x ?y) (inside ?x ?y) (above ?x ?y) (above-during ?x ?y)
     (staFree ?x ?y) (staOn ?x ?y) (dynFree ?x) (dynOn ?x ?y) (push ?x ?y ?z))
 
+  ; A part (partOf P B: P is rigidly fixed to body B, e.g. a hook's tip) moves only with its
+  ; body: it is never grasped, placed, thrown or struck itself, but it may strike or push.
+
   ; Gripper ?x grasps object ?y; parts rigidly joined to ?y become held with it.
   (:action grasp
     :parameters (?x ?y)
-    :precondition (and (gripper ?x) (object ?y) (not (busy ?x)) (not (held ?y)))
+    :precondition (and (gripper ?x) (object ?y) (not (busy ?x)) (not (held ?y))
+                       (forall (?b) (not (partOf ?y ?b))))
     :effect (and (grasped ?x ?y) (held ?y) (animate ?y) (busy ?x)
                  (forall (?s) (not (on ?y ?s)))
                  (forall (?p) (when (partOf ?p ?y) (and (held ?p) (animate ?p))))
-                 (forall (?p) (when (partOf ?y ?p) (and (held ?p) (animate ?p))))
                  (inside ?x ?y) (staFree ?x ?y)))
 
   ; Object ?y passes from gripper ?x to gripper ?z; ?x is free again.
@@ -44,8 +48,8 @@
     :parameters (?x ?y ?z)
     :precondition (and (grasped ?x ?y) (table ?z) (held ?y) (not (= ?y ?z)))
     :effect (and (on ?y ?z) (not (grasped ?x ?y)) (not (held ?y)) (not (busy ?x))
-                 (forall (?p) (when (partOf ?p ?y) (not (held ?p))))
-                 (forall (?p) (when (partOf ?y ?p) (not (held ?p))))
+                 (not (animate ?y))
+                 (forall (?p) (when (partOf ?p ?y) (and (not (held ?p)) (not (animate ?p)))))
                  (above ?y ?z) (staOn ?z ?y)))
 
   ; Gripper ?x releases ?y into free flight.
@@ -54,13 +58,13 @@
     :precondition (and (held ?y) (grasped ?x ?y))
     :effect (and (not (held ?y)) (not (grasped ?x ?y)) (not (busy ?x))
                  (forall (?p) (when (partOf ?p ?y) (not (held ?p))))
-                 (forall (?p) (when (partOf ?y ?p) (not (held ?p))))
                  (dynFree ?y)))
 
   ; Held object ?x strikes ?y, which flies off.
   (:action hit
     :parameters (?x ?y)
     :precondition (and (held ?x) (object ?x) (object ?y) (not (held ?y)) (not (= ?x ?y))
+                       (forall (?b) (not (partOf ?y ?b)))
                        (not (partOf ?x ?y)) (not (partOf ?y ?x)))
     :effect (and (animate ?y) (forall (?s) (not (on ?y ?s)))
                  (touch ?x ?y) (impulse ?x ?y) (dynFree ?y)))
@@ -69,7 +73,8 @@
   (:action hitSlide
     :parameters (?x ?y ?z)
     :precondition (and (animate ?x) (object ?x) (object ?y) (table ?z) (on ?y ?z)
-                       (not (held ?y)) (not (= ?x ?y)) (not (= ?x ?z))
+                       (not (held ?y)) (forall (?b) (not (partOf ?y ?b)))
+                       (not (= ?x ?y)) (not (= ?x ?z))
                        (not (partOf ?x ?y)) (not (partOf ?y ?x)))
     :effect (and (animate ?y)
                  (touch ?x ?y) (impulse ?x ?y) (above-during ?y ?z) (dynOn ?z ?y)))
@@ -78,8 +83,8 @@
   (:action hitSlideSit
     :parameters (?x ?y ?z)
     :precondition (and (animate ?x) (not (held ?x)) (object ?x) (object ?y) (table ?z)
-                       (on ?y ?z) (not (held ?y)) (not (= ?x ?y)) (not (= ?x ?z))
-                       (not (partOf ?x ?y)) (not (partOf ?y ?x)))
+                       (on ?y ?z) (not (held ?y)) (forall (?b) (not (partOf ?y ?b)))
+                       (not (= ?x ?y)) (not (= ?x ?z)) (not (partOf ?x ?y)) (not (partOf ?y ?x)))
     :effect (and (animate ?y) (on ?x ?z)
                  (touch ?x ?y) (impulse ?x ?y) (above-during ?y ?z) (dynOn ?z ?y)
                  (above ?x ?z) (staOn ?z ?x)))
@@ -88,7 +93,8 @@
   ; place): how a thrown or struck object lands in the bucket.
   (:action sit
     :parameters (?y ?z)
-    :precondition (and (animate ?y) (object ?y) (not (held ?y)) (table ?z) (not (= ?y ?z)))
+    :precondition (and (animate ?y) (object ?y) (not (held ?y)) (table ?z) (not (= ?y ?z))
+                       (forall (?b) (not (partOf ?y ?b))))
     :effect (and (forall (?s) (not (on ?y ?s))) (on ?y ?z) (not (animate ?y))
                  (above ?y ?z) (staOn ?z ?y)))
 
@@ -96,6 +102,7 @@
   (:action push
     :parameters (?x ?y ?z)
     :precondition (and (held ?x) (pusher ?x) (object ?y) (table ?z) (on ?y ?z)
-                       (not (held ?y)) (not (= ?x ?y)) (not (= ?y ?z))
+                       (not (held ?y)) (forall (?b) (not (partOf ?y ?b)))
+                       (not (= ?x ?y)) (not (= ?y ?z))
                        (not (partOf ?x ?y)) (not (partOf ?y ?x)))
     :effect (and (animate ?y) (push ?x ?y ?z))))
