@@ -412,6 +412,7 @@ class Grounder {
         g.axioms.push_back(std::move(a));
       });
     }
+    removeSubsumedAxioms(&g.axioms);
     std::stable_sort(g.axioms.begin(), g.axioms.end(),
                      [](const task::Axiom& a, const task::Axiom& b) { return a.stratum < b.stratum; });
 
@@ -445,6 +446,33 @@ class Grounder {
     }
     g.goalRelaxedReachable = reachable;
     return g;
+  }
+
+  /// Drops axioms whose body includes the body of another axiom with the same head (the
+  /// multiplied-out disjunctions of quantified bodies produce many of those).
+  static void removeSubsumedAxioms(std::vector<task::Axiom>* axioms) {
+    std::unordered_map<task::FactId, std::vector<std::size_t>> byHead;
+    for (std::size_t i = 0; i < axioms->size(); ++i) byHead[(*axioms)[i].head].push_back(i);
+    auto less = [](const task::Literal& a, const task::Literal& b) {
+      return a.fact != b.fact ? a.fact < b.fact : a.negated < b.negated;
+    };
+    std::vector<char> drop(axioms->size(), 0);
+    for (auto& [head, idx] : byHead) {
+      if (idx.size() > 4000) continue;
+      for (std::size_t a : idx)
+        for (std::size_t b : idx) {
+          if (a == b || drop[a] || drop[b]) continue;
+          const auto& small = (*axioms)[a].body;
+          const auto& big = (*axioms)[b].body;
+          if (small.size() > big.size()) continue;
+          if (small.size() == big.size() && a > b) continue;  // equal bodies: keep the first
+          if (std::includes(big.begin(), big.end(), small.begin(), small.end(), less)) drop[b] = 1;
+        }
+    }
+    std::vector<task::Axiom> kept;
+    for (std::size_t i = 0; i < axioms->size(); ++i)
+      if (!drop[i]) kept.push_back(std::move((*axioms)[i]));
+    *axioms = std::move(kept);
   }
 
   /// Drops duplicate effects, and unconditional deletes of facts the operator also adds
