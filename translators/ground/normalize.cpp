@@ -44,6 +44,9 @@ class Normalizer {
       t_.predicates.push_back({pr.name, static_cast<int>(pr.params.size()), d.isDerived(pr.name),
                                false, pr.loc, d.file});
     }
+    // Errors about a derived predicate point at its first rule (reverse order: first wins).
+    for (auto it = d.derived.rbegin(); it != d.derived.rend(); ++it)
+      t_.predicates[predIds_.at(it->predicate)].loc = it->loc;
     for (const auto& a : d.actions) markFluents(a.effect);
     for (const auto& atom : p.init) {
       NLiteral l = literal(atom, {}, false);

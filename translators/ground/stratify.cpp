@@ -26,8 +26,7 @@ std::vector<int> stratify(const NormalTask& task) {
             const NPredicate& p = task.predicates[ax.head];
             throw InputError(SourceLocation{p.file, p.loc.line, p.loc.column},
                              "derived predicates are not stratifiable: " + p.name +
-                                 " depends on the negation of a derived predicate that "
-                                 "depends on " + p.name);
+                                 " depends on its own negation");
           }
         }
       }

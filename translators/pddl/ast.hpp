@@ -158,6 +158,7 @@ struct Problem {
   std::string name;
   std::string domainName;
   Loc loc;
+  Loc domainNameLoc;  ///< of NAME in (:domain NAME)
   std::vector<std::string> requirements;
   std::vector<TypedName> objects;
   std::vector<Atom> init;                 ///< ground atoms true initially

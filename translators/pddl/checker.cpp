@@ -206,7 +206,7 @@ void checkDomain(const Domain& d) {
 
 void checkProblem(const Domain& d, const Problem& p) {
   if (p.domainName != d.name)
-    throw InputError(p.where(p.loc), "problem " + p.name + " is for domain '" + p.domainName +
+    throw InputError(p.where(p.domainNameLoc), "problem " + p.name + " is for domain '" + p.domainName +
                                          "' but the domain is '" + d.name + "'");
   for (const TypedName& o : p.objects)
     for (const std::string& t : o.types) {

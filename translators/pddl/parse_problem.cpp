@@ -75,6 +75,7 @@ Problem parseProblem(const std::string& text, const std::string& file) {
     if (k == ":domain") {
       if (s.items.size() != 2) ctx.fail(s.loc, "expected (:domain NAME)");
       p.domainName = ctx.expectName(s.items[1], "a domain name");
+      p.domainNameLoc = s.items[1].loc;
       haveDomain = true;
     } else if (k == ":requirements") {
       for (std::size_t j = 1; j < s.items.size(); ++j)

@@ -62,9 +62,9 @@ Universe::Universe(const Domain& domain, const Problem* problem) {
       }
     }
   }
-  for (const TypedName& c : domain.constants) addObject(c, domain.file);
+  for (const TypedName& c : domain.constants) addObject(c, domain.file, false);
   if (problem)
-    for (const TypedName& o : problem->objects) addObject(o, problem->file);
+    for (const TypedName& o : problem->objects) addObject(o, problem->file, true);
   objectsOfType_.assign(n, {});
   for (int o = 0; o < numObjects(); ++o)
     for (int t = 0; t < n; ++t)
@@ -82,19 +82,26 @@ int Universe::typeId(const std::string& name, const Loc& loc, const std::string&
   return it->second;
 }
 
-void Universe::addObject(const TypedName& o, const std::string& file) {
+void Universe::addObject(const TypedName& o, const std::string& file, bool fromProblem) {
   std::vector<int> types;
   for (const std::string& t : o.types) types.push_back(typeId(t, o.loc, file));
   if (types.empty()) types.push_back(0);
   auto it = objectIds_.find(o.name);
   if (it != objectIds_.end()) {
-    if (objectTypes_[it->second] == types) return;
+    int prev = it->second;
+    bool constantRepeated = fromProblem && !objectFromProblem_[prev];
+    if (constantRepeated && objectTypes_[prev] == types) return;
+    std::string first = constantRepeated ? "as a domain constant"
+                                         : "at line " + std::to_string(objectLoc_[prev].line);
     throw InputError(SourceLocation{file, o.loc.line, o.loc.column},
-                     "duplicate object '" + o.name + "' with a different type");
+                     "duplicate object '" + o.name + "' (first declared " + first +
+                         (constantRepeated ? " with type " + describeType(prev) + ")" : ")"));
   }
   objectIds_[o.name] = numObjects();
   objects_.push_back(o.name);
   objectTypes_.push_back(std::move(types));
+  objectFromProblem_.push_back(fromProblem ? 1 : 0);
+  objectLoc_.push_back(o.loc);
 }
 
 int Universe::findObject(const std::string& name) const {

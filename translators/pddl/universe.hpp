@@ -17,7 +17,8 @@ class Universe {
  public:
   /// Builds the type table of `domain` and the objects: domain constants, then (when
   /// `problem` is given) problem objects. Throws InputError for unknown or cyclic types and
-  /// duplicate objects; an object repeating a constant with the same type is accepted.
+  /// duplicate objects; a problem object repeating a domain constant with the same type is
+  /// accepted (several IPC problems do that).
   explicit Universe(const Domain& domain, const Problem* problem = nullptr);
 
   int numObjects() const { return static_cast<int>(objects_.size()); }
@@ -40,7 +41,7 @@ class Universe {
  private:
   bool isSubtype(int sub, int super) const { return ancestors_[sub][super]; }
   int typeId(const std::string& name, const Loc& loc, const std::string& file) const;
-  void addObject(const TypedName& o, const std::string& file);
+  void addObject(const TypedName& o, const std::string& file, bool fromProblem);
 
   std::vector<std::string> typeNames_;
   std::unordered_map<std::string, int> typeIds_;
@@ -48,6 +49,8 @@ class Universe {
   std::vector<std::string> objects_;
   std::vector<std::vector<int>> objectTypes_;  ///< declared type ids per object
   std::unordered_map<std::string, int> objectIds_;
+  std::vector<char> objectFromProblem_;
+  std::vector<Loc> objectLoc_;
   std::vector<std::vector<int>> objectsOfType_;
   mutable std::unordered_map<std::string, std::vector<int>> eitherCache_;
 };

@@ -1,0 +1,4 @@
+(define (domain d)
+  (:predicates (p))
+  (:action a :parameters () :effect (p))
+  (:action A :parameters () :effect (not (p))))

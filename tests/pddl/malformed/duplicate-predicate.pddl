@@ -1,0 +1,5 @@
+(define (domain d)
+  (:predicates (p ?x)
+               (q)
+               (p ?y))
+  (:action a :parameters () :effect (q)))

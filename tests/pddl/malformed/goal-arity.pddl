@@ -1,0 +1,6 @@
+(define (problem p1)
+  (:domain base)
+  (:objects a b - block)
+  (:init (clear a) (clear b))
+  (:goal (and (on a b)
+              (clear a b))))

@@ -1,0 +1,6 @@
+(define (problem c1)
+  (:domain costs)
+  (:objects a b)
+  (:init (at a) (road a b) (= (len a b) 3))
+  (:goal (at b))
+  (:metric maximize (total-cost)))

@@ -1,0 +1,6 @@
+(define (problem c1)
+  (:domain costs)
+  (:objects a b c)
+  (:init (at a) (road a b) (road b c) (= (len a b) 3) (= (total-cost) 0))
+  (:goal (at c))
+  (:metric minimize (total-cost)))

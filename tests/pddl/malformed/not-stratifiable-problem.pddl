@@ -1,0 +1,1 @@
+(define (problem np) (:domain d) (:objects o) (:init) (:goal (r)))

@@ -1,0 +1,3 @@
+(define (domain d)
+  (:predicates (p)))
+  (:action a :parameters () :effect (p)))

@@ -1,0 +1,6 @@
+(define (domain d)
+  (:predicates (p ?x) (q ?x))
+  (:action a
+    :parameters (?x)
+    :precondition (p ?x)
+    :effect (q ?y)))

@@ -1,0 +1,5 @@
+(define (problem p1)
+  (:domain blocksworld)
+  (:objects a b - block)
+  (:init (clear a))
+  (:goal (on a b)))
