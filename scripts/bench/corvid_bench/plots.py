@@ -115,14 +115,20 @@ def bound_times(records, folder):
             depths = sorted({k[1] for k in sums if k[0] == level})
             for offset, feasible, colour in ((-0.2, True, "tab:green"),
                                              (0.2, False, "tab:red")):
-                xs, ys = [], []
+                xs, ys, ns = [], [], []
                 for d in depths:
                     s = sums.get((level, d, feasible))
                     if s and s[0]:
                         xs.append(d + offset)
                         ys.append(s[1] / s[0])
+                        ns.append(s[0])
+                if not xs:
+                    continue
                 ax.bar(xs, ys, width=0.4, color=colour,
                        label="feasible" if feasible else "infeasible")
+                for x, y, n in zip(xs, ys, ns):
+                    ax.text(x, y, "n=%d" % n, ha="center", va="bottom", fontsize=7)
+            ax.set_xlim(min(depths) - 0.7, max(depths) + 0.7)
             ax.set_title("bound %s" % level, fontsize=10)
             ax.set_xlabel("skeleton length")
             ax.set_ylabel("mean solve time [s]")

@@ -51,7 +51,7 @@ class Progress:
             self.failed, "?" if eta is None else "~" + _clock(eta))
 
     def show(self, running):
-        if self.quiet:
+        if self.quiet or (self.done == self.total and not running):
             return
         text = self.line(running)
         now = time.monotonic()

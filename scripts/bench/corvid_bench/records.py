@@ -114,6 +114,28 @@ def _level(value):
     return text if text.startswith("P") else "P" + text
 
 
+def skeleton_depth(skeleton):
+    if isinstance(skeleton, str):
+        return skeleton.count("(")
+    return len(skeleton) if isinstance(skeleton, list) else 0
+
+
+def _skeleton_key(skeleton):
+    if isinstance(skeleton, str):
+        return " ".join(skeleton.lower().split())
+    return json.dumps(skeleton or [], sort_keys=True)
+
+
+def _p2_of_solution(s):
+    for key in ("bound_costs", "boundCost", "bound_cost"):
+        v = s.get(key)
+        if isinstance(v, list) and len(v) >= 2 and v[1] is not None:
+            return float(v[1])
+        if isinstance(v, dict) and v.get("P2", v.get("2")) is not None:
+            return float(v.get("P2", v.get("2")))
+    return None
+
+
 def parse_lgp_summary(path):
     """The parts of an LGP summary.json that the reports use: solutions over time (with the
     P2 cost of the same skeleton, for the dotted lines of the cost-over-time plot) and the
@@ -126,20 +148,22 @@ def parse_lgp_summary(path):
     for e in evaluations:
         level = _level(e.get("level", "?"))
         skeleton = e.get("skeleton") or []
-        depth = len(skeleton) if isinstance(skeleton, list) else 0
+        depth = skeleton_depth(skeleton)
         feasible = bool(e.get("feasible"))
         seconds = float(e.get("seconds", e.get("time", 0.0)) or 0.0)
         g = groups.setdefault((level, depth, feasible), [0, 0.0])
         g[0] += 1
         g[1] += seconds
         if level == "P2" and feasible and e.get("cost") is not None:
-            key = json.dumps(skeleton, sort_keys=True)
+            key = _skeleton_key(skeleton)
             p2_cost[key] = min(float(e["cost"]), p2_cost.get(key, float("inf")))
     solutions = []
     for s in summary.get("solutions") or []:
-        key = json.dumps(s.get("skeleton") or [], sort_keys=True)
+        p2 = _p2_of_solution(s)
+        if p2 is None:
+            p2 = p2_cost.get(_skeleton_key(s.get("skeleton")))
         solutions.append({"time": float(s.get("time", 0.0)), "cost": float(s.get("cost")),
-                          "p2_cost": p2_cost.get(key), "skeleton": s.get("skeleton")})
+                          "p2_cost": p2, "skeleton": s.get("skeleton")})
     bound_times = [{"level": k[0], "depth": k[1], "feasible": k[2], "count": v[0],
                     "seconds": v[1]} for k, v in sorted(groups.items())]
     levels = {}

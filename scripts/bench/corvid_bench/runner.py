@@ -197,9 +197,8 @@ class ActiveRun:
             if lgp.get("num_solutions"):
                 rec["solved"] = True
                 rec["cost"] = lgp["best_cost"]
-                first = lgp["solutions"][0].get("skeleton") or []
                 best = min(lgp["solutions"], key=lambda s: s["cost"])
-                rec["plan_length"] = len(best.get("skeleton") or first)
+                rec["plan_length"] = records.skeleton_depth(best.get("skeleton") or [])
                 rec["solve_time"] = lgp["first_solution_time"]
             else:
                 rec["solve_time"] = None
