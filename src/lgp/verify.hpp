@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Physics checks of a trajectory file, from the file alone (`corvid verify`): free flight
+/// follows gravity, stable relations stay rigid, slides stay planar at constant velocity,
+/// pushes stay on a straight line, impulse exchanges conserve momentum, objects do not
+/// interpenetrate, and the goal holds at the last slice.
+
+#include <string>
+#include <vector>
+
+#include "lgp/trajectory.hpp"
+
+namespace corvid::lgp {
+
+struct VerifyTolerances {
+  double acceleration = 0.5;   ///< m/s^2, free flight and sliding vs. the law
+  double rigidPosition = 2e-3; ///< m, drift of a stable relative position between slices
+  double rigidAngle = 2e-2;    ///< rad, drift of a stable relative rotation between slices
+  double planar = 2e-3;        ///< m, height change over a slide or push on its support
+  double line = 1e-2;          ///< m, distance of a pushed object from its straight line
+  double momentum = 5e-2;      ///< kg m/s, momentum balance of an impulse exchange
+  double penetration = 1e-2;   ///< m, deepest tolerated interpenetration
+  double goal = 1e-2;          ///< m, contact gap / support margin of an `on` goal
+};
+
+struct CheckResult {
+  std::string name;     ///< e.g. "free flight"
+  std::string unit;     ///< unit of `worst`
+  double worst = 0;     ///< worst residual found (0 when nothing to check)
+  double tolerance = 0;
+  int count = 0;        ///< number of instances checked
+  std::string where;    ///< where the worst residual occurs, e.g. "redBall at slice 41"
+  bool ok() const { return worst <= tolerance; }
+};
+
+/// Runs every check. Goal literals other than `held X` and `on X Y` are reported as
+/// unchecked (count 0).
+std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyTolerances& tol);
+
+/// Signed distance of two sphere-swept shapes of a trajectory frame at the given poses
+/// (negative when penetrating; a lower bound on the depth when the convex cores overlap).
+/// Mesh frames are not supported (returns +infinity).
+double frameSignedDistance(const TrajectoryFrame& a, const Pose& pa, const TrajectoryFrame& b,
+                           const Pose& pb);
+
+}  // namespace corvid::lgp

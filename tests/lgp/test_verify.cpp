@@ -1,0 +1,173 @@
+// `corvid verify` checks on synthetic trajectories built from closed-form physics: they pass,
+// and each kind of perturbation fails the check it targets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lgp/trajectory.hpp"
+#include "common/diagnostics.hpp"
+#include "lgp/verify.hpp"
+
+namespace corvid::lgp {
+namespace {
+
+using pathopt::ModeEffect;
+using pathopt::Predicate;
+
+/// A gripper carries a ball (slices 0-9), throws it at slice 10 (free flight under
+/// gravity), the ball lands resting on the bucket at slice 20, whose top is at z = 0.72.
+Trajectory throwAndLand() {
+  Trajectory t;
+  t.dt = 0.05;
+  t.slices = 26;
+  TrajectoryFrame gripper{"gripperR", "sphere", {0.02}, 0.01, 0, {1, 1, 0}, "gripper", {}, {}};
+  TrajectoryFrame ball{"blueBall", "sphere", {0.1}, 0.05, 0.2, {0, 0, 1}, "object", {}, {}};
+  TrajectoryFrame bucket{"bucket", "ssBox", {0.3, 0.3, 0.04, 0.01}, 0.01, 0, {0, 1, 0}, "fixed", {}, {}};
+  const double vx = 1.0, vz = 2.0, g = 9.81;
+  for (int s = 0; s < t.slices; ++s) {
+    double x, z;
+    std::string mode;
+    if (s <= 10) {
+      // Carried at the release velocity (constant velocity: zero acceleration at release).
+      double tt = (s - 10) * t.dt;
+      x = 0.2 + vx * tt;
+      z = 1.0 + vz * tt;
+      mode = "stable:gripperR";
+    }
+    if (s > 10 && s < 20) {
+      double tt = (s - 10) * t.dt;
+      x = 0.2 + vx * tt;
+      z = 1.0 + vz * tt - 0.5 * g * tt * tt;
+      mode = "free";
+    }
+    if (s >= 20) {
+      double tt = 10 * t.dt;
+      x = 0.2 + vx * tt;
+      z = 1.0 + vz * tt - 0.5 * g * tt * tt;
+      mode = "stable:bucket";
+    }
+    if (s == 20) mode = "stable:bucket";
+    gripper.poses.push_back({s <= 10 ? x : 0.2 + vx * 0.0, 0, s <= 10 ? z + 0.06 : 1.06, 1, 0, 0, 0});
+    ball.poses.push_back({x, 0, z, 1, 0, 0, 0});
+    ball.modes.push_back(mode);
+  }
+  // Place the bucket so that the ball's final position rests on its top.
+  const auto& last = ball.poses.back();
+  for (int s = 0; s < t.slices; ++s) bucket.poses.push_back({last[0], 0, last[2] - 0.05 - 0.02, 1, 0, 0, 0});
+  t.frames = {gripper, ball, bucket};
+  t.skeleton.push_back({"grasp", {"gripperR", "blueBall"}, 0,
+                        {ModeEffect{Predicate::kInside, {"gripperR", "blueBall"}, false},
+                         ModeEffect{Predicate::kStaFree, {"gripperR", "blueBall"}, true}}});
+  t.skeleton.push_back({"throw", {"gripperR", "blueBall"}, 10,
+                        {ModeEffect{Predicate::kDynFree, {"blueBall"}, true}}});
+  t.skeleton.push_back({"sit", {"blueBall", "bucket"}, 20,
+                        {ModeEffect{Predicate::kStaOn, {"bucket", "blueBall"}, true}}});
+  t.goal.push_back({"(on blueBall bucket)", "on", {"blueBall", "bucket"}, false});
+  return t;
+}
+
+const CheckResult& find(const std::vector<CheckResult>& c, const std::string& name) {
+  for (const auto& r : c)
+    if (r.name == name) return r;
+  throw std::runtime_error("no check " + name);
+}
+
+TEST(Verify, ClosedFormThrowPasses) {
+  Trajectory t = throwAndLand();
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  for (const auto& c : checks) EXPECT_TRUE(c.ok()) << c.name << " " << c.worst << " " << c.where;
+  EXPECT_GT(find(checks, "free flight").count, 5);
+  EXPECT_LT(find(checks, "free flight").worst, 1e-9);
+  EXPECT_GT(find(checks, "stable position").count, 5);
+}
+
+TEST(Verify, WrongGravityFailsFreeFlight) {
+  Trajectory t = throwAndLand();
+  for (int s = 11; s < 20; ++s) {
+    double tt = (s - 10) * t.dt;
+    t.frames[1].poses[s][2] += 0.5 * 2.0 * tt * tt;  // as if g were 7.81
+  }
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "free flight").ok());
+  EXPECT_NEAR(find(checks, "free flight").worst, 2.0, 1e-6);
+}
+
+TEST(Verify, SlippingGraspFailsStable) {
+  Trajectory t = throwAndLand();
+  t.frames[1].poses[5][1] += 0.01;
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "stable position").ok());
+  EXPECT_NEAR(find(checks, "stable position").worst, 0.01, 1e-9);
+}
+
+TEST(Verify, SinkingIntoTheBucketFailsPenetrationAndGoalMiss) {
+  Trajectory t = throwAndLand();
+  for (int s = 20; s < t.slices; ++s) t.frames[1].poses[s][2] -= 0.03;
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "interpenetration").worst, 0.03, 1e-6);
+  EXPECT_FALSE(find(checks, "interpenetration").ok());
+  EXPECT_FALSE(find(checks, "goal (on blueBall bucket)").ok());
+
+  Trajectory away = throwAndLand();
+  for (int s = 20; s < away.slices; ++s) away.frames[1].poses[s][0] += 0.5;
+  checks = verifyTrajectory(away, VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "goal (on blueBall bucket)").ok());
+}
+
+TEST(Verify, ImpulseExchangeMomentum) {
+  // A held stick of mass 0.5 moving at 1 m/s stops; a ball of mass 0.25 leaves at 2 m/s.
+  Trajectory t;
+  t.dt = 0.1;
+  t.slices = 5;
+  t.gravity = {0, 0, 0};
+  TrajectoryFrame stick{"stick", "ssBox", {0.4, 0.04, 0.04, 0.01}, 0.01, 0.5, {}, "object", {}, {}};
+  TrajectoryFrame ball{"redBall", "sphere", {0.06}, 0.03, 0.25, {}, "object", {}, {}};
+  double xs[5] = {0.0, 0.1, 0.2, 0.2, 0.2};
+  double xb[5] = {0.4, 0.4, 0.4, 0.6, 0.8};
+  for (int s = 0; s < 5; ++s) {
+    stick.poses.push_back({xs[s], 0, 1, 1, 0, 0, 0});
+    ball.poses.push_back({xb[s] + 0.03, 0, 1, 1, 0, 0, 0});
+    stick.modes.push_back("free");
+    ball.modes.push_back(s < 2 ? "stable:table" : "free");
+  }
+  t.frames = {stick, ball};
+  t.skeleton.push_back({"hit", {"stick", "redBall"}, 2,
+                        {ModeEffect{Predicate::kTouch, {"stick", "redBall"}, false},
+                         ModeEffect{Predicate::kImpulse, {"stick", "redBall"}, false},
+                         ModeEffect{Predicate::kDynFree, {"redBall"}, true}}});
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 1);
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
+  t.frames[1].mass = 0.5;
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-9);
+}
+
+TEST(Verify, SignedDistanceClosedForms) {
+  TrajectoryFrame a{"a", "sphere", {0.1}, 0.05, 0, {}, "object", {}, {}};
+  TrajectoryFrame box{"b", "ssBox", {0.4, 0.2, 0.1, 0.02}, 0.02, 0, {}, "object", {}, {}};
+  // Sphere centre 0.3 above the box centre: gap = 0.3 - 0.05 (box half height) - 0.05.
+  EXPECT_NEAR(frameSignedDistance(a, {0, 0, 0.3, 1, 0, 0, 0}, box, {0, 0, 0, 1, 0, 0, 0}), 0.2, 1e-9);
+  // Rotated box (90 deg about z): its 0.4 extent now along y.
+  double c = std::sqrt(0.5);
+  EXPECT_NEAR(frameSignedDistance(a, {0, 0.5, 0, 1, 0, 0, 0}, box, {0, 0, 0, c, 0, 0, c}),
+              0.5 - 0.2 - 0.05, 1e-6);
+  // Penetration of 0.01.
+  EXPECT_NEAR(frameSignedDistance(a, {0, 0, 0.09, 1, 0, 0, 0}, box, {0, 0, 0, 1, 0, 0, 0}), -0.01, 1e-9);
+}
+
+TEST(Verify, JsonRoundTrip) {
+  Trajectory t = throwAndLand();
+  Trajectory u = parseTrajectory(trajectoryToJson(t), "mem.json");
+  EXPECT_EQ(u.slices, t.slices);
+  ASSERT_EQ(u.frames.size(), 3u);
+  EXPECT_EQ(u.frames[1].modes, t.frames[1].modes);
+  EXPECT_EQ(u.frames[1].poses[15], t.frames[1].poses[15]);
+  ASSERT_EQ(u.skeleton.size(), 3u);
+  EXPECT_EQ(u.skeleton[1].effects[0].predicate, Predicate::kDynFree);
+  EXPECT_EQ(u.goal[0].literal, "(on blueBall bucket)");
+  EXPECT_THROW(parseTrajectory("{\"format\": \"other\"}", "x.json"), InputError);
+}
+
+}  // namespace
+}  // namespace corvid::lgp
