@@ -85,6 +85,9 @@ struct PlanningInput {
   const task::GroundTask* task = nullptr;
   std::string domainFile;
   std::string problemFile;
+  /// Optional: called with every improving plan as soon as it is found (anytime planners
+  /// call it several times), before solve() returns.
+  std::function<void(const Plan&)> onPlan;
 };
 
 class TaskPlanner {
