@@ -22,8 +22,3 @@ target_link_libraries(corvid_planners PUBLIC corvid_common)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/external/CMakeLists.txt)
   add_subdirectory(external)
 endif()
-
-# The external-planner adapter (corvid_external) lives in its own subfolder.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/external/CMakeLists.txt)
-  add_subdirectory(external)
-endif()
