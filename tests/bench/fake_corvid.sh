@@ -1,7 +1,9 @@
 #!/bin/bash
 # A stand-in for the corvid executable in the harness tests. It reads what to do from
 # `;; fake: WORD ARG` lines of the problem file (plan) or of DIR/fake.txt (solve):
-#   sleep S | exit CODE | cost C | cost-plus-seed C | hog MIB | hang | solutions N
+#   sleep S | exit CODE | cost C | cost-plus-seed C | hog MIB | hang | solutions N |
+#   rendezvous DIR N [POLLS] (wait until N runs have reached this line; exit 30 after
+#   POLLS x 0.1 s, default 200)
 # `plan` writes an IPC plan with `; cost = C`, prints statistics lines and exits with CODE
 # (0 by default); `solve` writes OUT/summary.json with N solutions and bound evaluations.
 set -u
@@ -25,6 +27,15 @@ get() { sed -n "s/^;; fake: $1 //p" "$directives" | head -n 1; }
 has() { grep -q "^;; fake: $1" "$directives"; }
 
 [ -n "$(get sleep)" ] && sleep "$(get sleep)"
+if [ -n "$(get rendezvous)" ]; then
+  read -r dir count polls <<< "$(get rendezvous)"
+  mkdir -p "$dir" && touch "$dir/$$"
+  for _ in $(seq 1 "${polls:-200}"); do
+    [ "$(ls "$dir" | wc -l)" -ge "$count" ] && break
+    sleep 0.1
+  done
+  [ "$(ls "$dir" | wc -l)" -ge "$count" ] || exit 30
+fi
 if [ -n "$(get hog)" ]; then
   /usr/bin/python3 -c "
 import time
@@ -35,6 +46,7 @@ fi
 if has hang; then
   trap '' TERM
   sleep 30 &
+  echo $! > child.pid
   wait
   sleep 30
 fi

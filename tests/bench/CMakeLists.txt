@@ -1,0 +1,15 @@
+# The harness tests (Python unittest, Debian's python3 with python3-yaml and
+# python3-matplotlib), one ctest entry per test group so that ctest -j spreads them.
+find_program(CORVID_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CORVID_DEBIAN_PYTHON)
+  message(WARNING "tests/bench: /usr/bin/python3 not found; harness tests skipped")
+  return()
+endif()
+foreach(t ExitCodeTable SuiteFile Parsers Scores Runs.test_parallel_runs_limits_and_statuses
+          Runs.test_one_job_at_a_time Runs.test_resume_after_interrupt Runs.test_ompl_log
+          Runs.test_slurm_array Runs.test_plots)
+  add_test(NAME bench.${t}
+           COMMAND ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py ${t})
+  set_tests_properties(bench.${t} PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "CORVID_SHARED_DIR=${CORVID_SHARED_DIR}")
+endforeach()
