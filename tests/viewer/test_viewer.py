@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""Tests of `corvid view` in headless Chromium: the page is self-contained, loads without
+errors, highlights the current action, opens at #t=F, screenshots at two times differ where
+the ball moved and nowhere much else, and the gallery lists every solution of a run.
+
+Environment: CORVID (the corvid executable; default build*/bin/corvid), CHROMIUM (default
+chromium on PATH). Standalone: CORVID=build/bin/corvid /usr/bin/python3 tests/viewer/test_viewer.py
+"""
+
+import concurrent.futures
+import glob
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image  # noqa: E402
+import numpy  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+FIXTURE = os.path.join(HERE, "ball_throw.trajectory.json")
+
+
+def corvid():
+    exe = os.environ.get("CORVID")
+    if exe:
+        return exe
+    built = sorted(glob.glob(os.path.join(ROOT, "build*", "bin", "corvid")), key=os.path.getmtime)
+    return built[-1] if built else "corvid"
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                  "--no-first-run", "--disable-background-networking",
+                  "--disable-component-update", "--disable-sync", "--enable-unsafe-swiftshader",
+                  "--use-angle=swiftshader", "--hide-scrollbars", "--window-size=900,600",
+                  "--virtual-time-budget=3000"]
+
+
+def make_gallery(run):
+    with open(FIXTURE) as f:
+        traj = json.load(f)
+    for k in (1, 2):
+        os.makedirs(os.path.join(run, "solution-%d" % k))
+        with open(os.path.join(run, "solution-%d" % k, "trajectory.json"), "w") as f:
+            json.dump(traj, f)
+    with open(os.path.join(run, "summary.json"), "w") as f:
+        json.dump({"solutions": [{"time": 1.0, "cost": 4.5, "skeleton": "(grasp a b)"},
+                                 {"time": 2.0, "cost": 3.25, "skeleton": "(grasp a b)"}]}, f)
+
+
+class Viewer(unittest.TestCase):
+    """Three browser sessions (each a DOM dump and a screenshot) run in parallel up front;
+    the tests then check their results."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.chromium = os.environ.get("CHROMIUM") or shutil.which("chromium")
+        if not cls.chromium:
+            raise unittest.SkipTest("chromium is not installed (scripts/install-deps.sh)")
+        cls.dir = tempfile.mkdtemp(prefix="corvid-view-test-")
+        cls.page = os.path.join(cls.dir, "view.html")
+        cls.view = subprocess.run([corvid(), "view", FIXTURE, "-o", cls.page],
+                                  capture_output=True, text=True, timeout=60)
+        cls.run_dir = os.path.join(cls.dir, "run")
+        make_gallery(cls.run_dir)
+        cls.gallery_view = subprocess.run([corvid(), "view", cls.run_dir], capture_output=True,
+                                          text=True, timeout=60)
+        cls.gallery = os.path.join(cls.run_dir, "gallery.html")
+        sessions = {"early": (cls.page, "t=0.1"), "late": (cls.page, "t=0.9"),
+                    "gallery": (cls.gallery, "s=1&t=0.5")}
+        with concurrent.futures.ThreadPoolExecutor(len(sessions)) as pool:
+            futures = {k: pool.submit(cls.browse, page, fragment, k)
+                       for k, (page, fragment) in sessions.items()}
+            cls.sessions = {k: f.result() for k, f in futures.items()}
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    @classmethod
+    def browse(cls, page, fragment, name):
+        """(returncode, DOM after load, screenshot pixels, stderr) of one headless session."""
+        if not os.path.exists(page):
+            return (None, "", None, "no page")
+        profile = tempfile.mkdtemp(prefix="profile-", dir=cls.dir)
+        shot = os.path.join(cls.dir, name + ".png")
+        out = subprocess.run([cls.chromium] + CHROMIUM_FLAGS +
+                             ["--user-data-dir=" + profile, "--dump-dom", "--screenshot=" + shot,
+                              "file://%s#%s" % (page, fragment)],
+                             capture_output=True, text=True, timeout=120)
+        pixels = matplotlib.image.imread(shot)[:, :, :3] if os.path.exists(shot) else None
+        return (out.returncode, out.stdout, pixels, out.stderr[-2000:])
+
+    def session(self, name):
+        rc, dom, pixels, err = self.sessions[name]
+        self.assertEqual(rc, 0, err)
+        return dom, pixels
+
+    def body(self, dom):
+        m = re.search(r"<body([^>]*)>", dom)
+        self.assertIsNotNone(m, dom[:500])
+        return dict(re.findall(r'data-([a-z]+)="([^"]*)"', m.group(1)))
+
+    def test_page_is_self_contained(self):
+        self.assertEqual(self.view.returncode, 0, self.view.stderr)
+        self.assertIn("wrote %s (1 trajectory)" % self.page, self.view.stdout)
+        with open(self.page) as f:
+            html = f.read()
+        self.assertGreater(len(html), 200000)  # three.js is inside
+        self.assertIsNone(re.search(r"<(script|link|img|iframe)\b[^>]*\b(src|href)\s*=", html))
+        self.assertIn('"name":"ball"', html)
+        self.assertEqual(html.count("</script>"), 2)  # the data and the bundle, nothing else
+
+    def test_loads_and_highlights_the_current_action(self):
+        for name, time, action, mode in (("early", "0.1000", "(grasp gripper ball)",
+                                          "stable:gripper"),
+                                         ("late", "0.9000", "(throw gripper ball)", "free")):
+            dom, _ = self.session(name)
+            attrs = self.body(dom)
+            self.assertNotIn("error", attrs, attrs.get("error"))
+            self.assertEqual(attrs.get("ready"), "1")
+            self.assertEqual(attrs.get("time"), time)
+            current = re.findall(r'<div class="step current"[^>]*>([^<]*)</div>', dom)
+            self.assertEqual(current, [action])
+            self.assertIn("ball: " + mode, dom)
+
+    def test_screenshots_differ_where_the_ball_moved(self):
+        _, early = self.session("early")
+        _, late = self.session("late")
+        self.assertEqual(early.shape, late.shape)
+        scene = slice(40, int(early.shape[0] * 0.8))  # below the title, above the controls
+
+        def ball_pixels(img):
+            px = img[scene]
+            red = (px[:, :, 0] > 0.45) & (px[:, :, 1] < 0.25) & (px[:, :, 2] < 0.25)
+            ys, xs = numpy.nonzero(red)
+            return len(xs), (xs.mean() if len(xs) else 0), (ys.mean() if len(ys) else 0)
+
+        n0, x0, y0 = ball_pixels(early)
+        n1, x1, y1 = ball_pixels(late)
+        self.assertGreater(n0, 30)
+        self.assertGreater(n1, 30)
+        self.assertGreater(numpy.hypot(x1 - x0, y1 - y0), 40)  # the ball moved on screen
+        changed = numpy.abs(early[scene] - late[scene]).max(axis=2) > 0.1
+        self.assertGreater(changed.sum(), 2 * min(n0, n1))
+        self.assertLess(changed.mean(), 0.05)  # the table, bucket and wall stayed put
+
+    def test_gallery_of_a_run(self):
+        self.assertEqual(self.gallery_view.returncode, 0, self.gallery_view.stderr)
+        self.assertIn("wrote %s (2 trajectories)" % self.gallery, self.gallery_view.stdout)
+        dom, _ = self.session("gallery")
+        attrs = self.body(dom)
+        self.assertNotIn("error", attrs, attrs.get("error"))
+        self.assertEqual(attrs.get("ready"), "1")
+        items = re.findall(r'<li( class="current")?><b>([^<]*)</b><span class="cost">([^<]*)',
+                           dom)
+        self.assertEqual(items, [("", "solution 1", " cost 4.500"),
+                                 (' class="current"', "solution 2", " cost 3.250")])
+
+    def test_bad_input_names_the_file(self):
+        bad = os.path.join(self.dir, "bad.json")
+        with open(FIXTURE) as f:
+            traj = json.load(f)
+        traj["frames"][2]["poses"].pop()
+        with open(bad, "w") as f:
+            json.dump(traj, f)
+        out = subprocess.run([corvid(), "view", bad], capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 3)  # kInputError
+        self.assertIn("bad.json", out.stderr)
+        self.assertIn("frame 'ball': expected 24 poses", out.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
