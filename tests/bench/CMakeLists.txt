@@ -13,3 +13,12 @@ foreach(t ExitCodeTable SuiteFile Parsers Scores Runs.test_parallel_runs_limits_
   set_tests_properties(bench.${t} PROPERTIES TIMEOUT 120
                        ENVIRONMENT "CORVID_SHARED_DIR=${CORVID_SHARED_DIR}")
 endforeach()
+
+# `corvid bench` hands over to the harness.
+if(TARGET corvid)
+  add_test(NAME bench.cli
+           COMMAND corvid bench ${CMAKE_CURRENT_SOURCE_DIR}/data/cli-suite.yaml --list
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli-results)
+  set_tests_properties(bench.cli PROPERTIES TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "^0 default\\.gripper\\.prob01\\.s0 pending")
+endif()

@@ -149,7 +149,7 @@ class SuiteFile(Workspace):
         self.assertEqual(runner.build_command(s, plan, "/w"), [
             FAKE, "plan", os.path.join(self.dir, "dom", "domain.pddl"),
             os.path.join(self.dir, "dom", "a.pddl"), "--plan-file", "/w/plan.txt",
-            "--time-limit", "5", "--memory-limit", "200", "--search", "astar"])
+            "--time-limit", "5", "--memory-limit", "200", "--seed", "1", "--search", "astar"])
         self.assertEqual(runner.build_command(s, solve, "/w"), [
             FAKE, "solve", os.path.join(self.dir, "lgp", "p1"), "--out", "/w/out",
             "--time-limit", "5", "--seed", "1", "--solutions", "3"])
@@ -172,6 +172,8 @@ class Parsers(unittest.TestCase):
                                ("plan.txt.10", "(a)\n; cost = 2 (unit cost)\n")):
                 write(os.path.join(d, name), text)
             self.assertEqual(records.find_plan_file(base), base + ".10")
+            write(base, "(a)\n")
+            self.assertEqual(records.find_plan_file(base), base)
             self.assertEqual(records.parse_plan(base + ".2"), (2, 5.5))
             write(base + ".x", "(a)\n(b)\n")
             self.assertEqual(records.parse_plan(base + ".x"), (2, 2.0))
@@ -185,8 +187,10 @@ class Parsers(unittest.TestCase):
             with open(path, "w") as f:
                 json.dump({"solutions": [
                     {"time": 1.5, "cost": 9.0, "skeleton": "(grasp g a) (throw g a)"},
-                    {"time": 2.5, "cost": 4.0, "skeleton": "(grasp g b)",
-                     "bound_costs": [1.0, 3.0, 4.0]}],
+                    {"time": 2.5, "cost": 4.0, "skeleton": [{"action": "grasp",
+                                                             "args": ["g", "b"]}],
+                     "boundCosts": [1.0, 3.0, 4.0]}],
+                    "status": "time-limit",
                     "evaluations": [
                         {"level": 1, "skeleton": "(grasp g a) (throw g a)", "feasible": True,
                          "seconds": 0.1},
@@ -198,6 +202,7 @@ class Parsers(unittest.TestCase):
                          "cost": 9.0, "seconds": 2.0}]}, f)
             s = records.parse_lgp_summary(path)
             self.assertEqual(s["num_solutions"], 2)
+            self.assertEqual(s["search_status"], "time-limit")
             self.assertEqual(s["first_solution_time"], 1.5)
             self.assertEqual(s["best_cost"], 4.0)
             self.assertEqual([x["p2_cost"] for x in s["solutions"]], [8.0, 3.0])
@@ -274,7 +279,7 @@ class Runs(Workspace):
         self.problem("f", "exit 77")
         self.lgp_problem("p1", "solutions 3", "cost 3")
         path = self.suite(lgp=True, time_limit=2, memory=100, planners=[
-            {"name": "plain", "seed_flag": "--seed"}, {"name": "mbts", "kind": "lgp"}])
+            {"name": "plain"}, {"name": "mbts", "kind": "lgp"}])
         self.run_suite(path, "--jobs", "2", "--no-plots")
         # a and b only succeed when they ran at the same time (the rendezvous).
         a, b = self.record("plain.dom.a.s1"), self.record("plain.dom.b.s1")

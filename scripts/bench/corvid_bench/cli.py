@@ -96,7 +96,7 @@ def main(argv=None):
         sys.stderr.write("corvid-bench: %s\n" % e)
         return EXIT_INPUT_ERROR
     if args.corvid:
-        suite.corvid = args.corvid
+        suite.corvid = os.path.abspath(args.corvid) if "/" in args.corvid else args.corvid
     out_dir = os.path.abspath(args.out or suite.out)
     runs = suite.runs
     if args.run_index:
@@ -124,13 +124,15 @@ def main(argv=None):
             return EXIT_USAGE
         try:
             runner.run_suite(suite, out_dir, runs, int(jobs), quiet=args.quiet)
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as e:
+            signum = getattr(e, "signum", signal.SIGINT)
             done = len(runs) - len(runner.pending_runs(suite, out_dir, runs))
             sys.stderr.write("corvid-bench: interrupted; %d of %d runs finished, run the same "
                              "command again to resume\n" % (done, len(runs)))
-            signal.signal(signal.SIGINT, signal.SIG_DFL)
-            os.kill(os.getpid(), signal.SIGINT)
-            return EXIT_USAGE
+            # Exit by the same signal, as shells and schedulers expect of an interrupted job.
+            signal.signal(signum, signal.SIG_DFL)
+            os.kill(os.getpid(), signum)
+            return 128 + signum
     if not args.no_report:
         for path in write_outputs(suite, out_dir, not args.no_plots):
             if not args.quiet:

@@ -82,15 +82,16 @@ def pick(stats, *names):
 
 
 def find_plan_file(plan_file):
-    """The plan an anytime planner wrote last: F.N with the largest N if any, else F."""
+    """The plan file of a run: F itself (corvid plan writes its best plan there), else the
+    plan an anytime planner wrote last, F.N with the largest N."""
+    if os.path.isfile(plan_file):
+        return plan_file
     numbered = []
     for p in glob.glob(glob.escape(plan_file) + ".*"):
         suffix = p[len(plan_file) + 1:]
         if suffix.isdigit():
             numbered.append((int(suffix), p))
-    if numbered:
-        return max(numbered)[1]
-    return plan_file if os.path.isfile(plan_file) else None
+    return max(numbered)[1] if numbered else None
 
 
 def parse_plan(path):
@@ -127,7 +128,7 @@ def _skeleton_key(skeleton):
 
 
 def _p2_of_solution(s):
-    for key in ("bound_costs", "boundCost", "bound_cost"):
+    for key in ("boundCosts", "bound_costs", "boundCost", "bound_cost"):
         v = s.get(key)
         if isinstance(v, list) and len(v) >= 2 and v[1] is not None:
             return float(v[1])
@@ -177,6 +178,7 @@ def parse_lgp_summary(path):
         lv["mean_seconds"] = lv["seconds"] / lv["count"] if lv["count"] else None
     costs = [s["cost"] for s in solutions]
     return {
+        "search_status": summary.get("status"),
         "num_solutions": len(solutions),
         "first_solution_time": solutions[0]["time"] if solutions else None,
         "best_cost": min(costs) if costs else None,

@@ -109,6 +109,8 @@ class ActiveRun:
         except OSError as e:
             self.proc = None
             self.spawn_error = str(e)
+            self.stderr.write("corvid-bench: cannot start %s: %s\n" % (self.argv[0], e))
+            self.end = self.start
 
     def check(self, suite):
         """Enforces the limits; returns (returncode, rusage) once the process has ended."""
@@ -215,10 +217,18 @@ def pending_runs(suite, out_dir, runs):
     return todo
 
 
+class Interrupted(KeyboardInterrupt):
+    """The suite was stopped by `signum` (SIGINT or SIGTERM); finished records are kept."""
+
+    def __init__(self, signum):
+        super().__init__(signum)
+        self.signum = signum
+
+
 def run_suite(suite, out_dir, runs, jobs, progress_stream=sys.stderr, quiet=False):
     """Runs `runs` that have no record yet, `jobs` at a time. Returns the number of runs
     executed now. On SIGINT/SIGTERM kills every running group, keeps the records written so
-    far and raises KeyboardInterrupt."""
+    far and raises Interrupted."""
     todo = pending_runs(suite, out_dir, runs)
     host = host_info(suite.corvid)
     progress = Progress(len(runs), len(runs) - len(todo), jobs, suite.time_limit,
@@ -252,7 +262,7 @@ def run_suite(suite, out_dir, runs, jobs, progress_stream=sys.stderr, quiet=Fals
             for a in active:
                 a.abort()
             progress.close()
-            raise KeyboardInterrupt
+            raise Interrupted(interrupted[0])
         progress.close()
     finally:
         for s, h in old.items():

@@ -169,7 +169,7 @@ def _planner(entry, where):
     env = {str(k): str(v) for k, v in (entry.get("env") or {}).items()}
     return Planner(name, kind, [str(o) for o in options],
                    [str(c) for c in command] if command else None,
-                   entry.get("seed_flag", "--seed" if kind == "lgp" else None), env)
+                   entry.get("seed_flag", "--seed"), env)
 
 
 class Suite:

@@ -1,0 +1,13 @@
+# The six RSS'18 puzzles with the multi-bound tree search, several seeds: time to the first
+# solution, solutions within the limit, best cost, bound statistics (Figs. 4 and 5).
+#   corvid bench suites/rss18.yaml
+name: rss18
+time_limit: 60
+memory_limit: 4096
+seeds: [1, 2, 3]
+problems:
+  - lgp: ../problems/rss18
+planners:
+  - name: mbts
+    kind: lgp
+    options: [--solutions, 12]
