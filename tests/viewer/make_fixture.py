@@ -34,11 +34,11 @@ half = math.sqrt(0.5)
 frames = [
     {"name": "table", "shape": "ssBox", "size": [2.0, 1.2, 0.1], "radius": 0.02, "mass": 0.0,
      "color": [0.55, 0.42, 0.3], "role": "fixed", "poses": [pose(0.0, 0.0, 0.6)] * slices},
-    {"name": "gripper", "shape": "capsule", "size": [0.02, 0.02, 0.14], "radius": 0.03,
+    {"name": "gripper", "shape": "capsule", "size": [0.06, 0.06, 0.14], "radius": 0.03,
      "mass": 0.0, "color": [0.3, 0.3, 0.35], "role": "gripper", "poses": gripper},
     {"name": "ball", "shape": "sphere", "size": [0.1, 0.1, 0.1], "radius": 0.05, "mass": 0.1,
      "color": [0.85, 0.1, 0.1], "role": "object", "poses": ball, "modes": modes},
-    {"name": "bucket", "shape": "cylinder", "size": [0.24, 0.24, 0.2], "radius": 0.12,
+    {"name": "bucket", "shape": "cylinder", "size": [0.24, 0.24, 0.2], "radius": 0.0,
      "mass": 0.0, "color": [0.1, 0.35, 0.8, 0.6], "role": "fixed",
      "poses": [pose(ball[-1][0], 0.0, 0.75)] * slices},
     {"name": "wall", "shape": "mesh", "size": [0.1, 0.6, 0.4], "radius": 0.0, "mass": 0.0,

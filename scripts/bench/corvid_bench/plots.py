@@ -12,6 +12,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from .scores import aggregate  # noqa: E402
 
+MAX_CLASSICAL_PANELS = 12
+
 
 def _save(fig, folder, name):
     paths = []
@@ -52,11 +54,17 @@ def cost_over_time(records, folder):
     """Fig. 4: one panel per problem with a solution; per run the best P3 cost so far (solid)
     and, where known, the P2 bound of that solution's skeleton (dotted)."""
     problems = {}
+    lgp = any(r.get("lgp") and r.get("solved") for r in records)
     for r in records:
-        if r.get("solved"):
+        if r.get("solved") and (bool(r.get("lgp")) == lgp):
             problems.setdefault((r["domain"], r["problem"]), []).append(r)
     if not problems:
         return []
+    # Classical runs have one solution each: a few panels show the idea, dozens would not.
+    title = "Best solution cost over time (solid: full path P3, dotted: P2 bound)"
+    if not lgp and len(problems) > MAX_CLASSICAL_PANELS:
+        problems = dict(sorted(problems.items())[:MAX_CLASSICAL_PANELS])
+        title = "Solution cost over time, first %d problems" % MAX_CLASSICAL_PANELS
     rows, cols = _grid(len(problems))
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
     planners = sorted({r["planner"] for r in records})
@@ -88,8 +96,7 @@ def cost_over_time(records, folder):
         ax.set_ylabel("best cost")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("Best solution cost over time (solid: full path P3, dotted: P2 bound)",
-                 fontsize=10)
+    fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return _save(fig, folder, "cost-over-time")
 

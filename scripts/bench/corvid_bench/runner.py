@@ -53,6 +53,9 @@ def _num(x):
 def command_key(suite, run):
     """What must be equal for an existing record to count for this run on resume."""
     argv = build_command(suite, run, "@RUN@")
+    # Which corvid binary ran is in the record (corvid_version), not in the key: the report
+    # step and resumes must not depend on how the executable was found.
+    argv = ["{corvid}" if a == suite.corvid else a for a in argv]
     return json.dumps([argv, suite.time_limit, suite.memory_limit, run.planner.env])
 
 

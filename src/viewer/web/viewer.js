@@ -35,8 +35,8 @@ function colourOf(c) {
   return { colour: new THREE.Color(c[0] * scale, c[1] * scale, c[2] * scale), opacity };
 }
 
-// Shapes are centred on their frame; capsules and cylinders run along z, sizes are full
-// extents (docs/geometry.md).
+// Shapes are centred on their frame; capsules and cylinders run along z; `size` is the full
+// outer extent, radius included (geometry/shape.hpp): capsule (2r, 2r, L + 2r).
 function geometryOf(frame) {
   const s = frame.size || [];
   const r = frame.radius || 0;
@@ -49,7 +49,8 @@ function geometryOf(frame) {
       return new THREE.CapsuleGeometry(rr, len, 8, 24).rotateX(Math.PI / 2);
     }
     case 'cylinder': {
-      const rr = r || (s.length >= 3 ? s[0] / 2 : 0.05);
+      // size (2R, 2R, h); `radius` is only the rounding of the rims.
+      const rr = s.length >= 3 ? s[0] / 2 : (r || 0.05);
       const h = s.length >= 3 ? s[2] : (s[0] || 0.1);
       return new THREE.CylinderGeometry(rr, rr, h, 32).rotateX(Math.PI / 2);
     }
@@ -152,7 +153,7 @@ class Viewer {
     this.scene.add(grid);
     this.camera.near = size / 200;
     this.camera.far = size * 50;
-    this.camera.position.set(centre.x + 0.9 * size, centre.y - 1.3 * size, centre.z + 0.8 * size);
+    this.camera.position.set(centre.x + 0.7 * size, centre.y - 1.05 * size, centre.z + 0.65 * size);
     this.controls.target.copy(centre);
     this.camera.updateProjectionMatrix();
     this.controls.update();
