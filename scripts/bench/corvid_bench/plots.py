@@ -84,7 +84,9 @@ def cost_over_time(records, folder):
             label = r["planner"] if r["planner"] not in labelled else None
             labelled.add(r["planner"])
             xs, ys = _steps(p3, horizon)
-            ax.plot(xs, ys, "-", color=colours[r["planner"]], lw=1.3, label=label)
+            # A dot at each improvement shows when it came, also where equal lines overlap.
+            ax.plot(xs, ys, "-", color=colours[r["planner"]], lw=1.3, label=label,
+                    marker="o", ms=3, markevery=list(range(0, max(1, len(xs) - 1), 2)))
             if p2:
                 xs, ys = _steps(p2, horizon)
                 ax.plot(xs, ys, ":", color=colours[r["planner"]], lw=1.3)
