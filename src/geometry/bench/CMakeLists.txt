@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(corvid_bench_geometry bench_geometry.cpp)
+target_link_libraries(corvid_bench_geometry PRIVATE corvid_io corvid_collision corvid_geometry benchmark::benchmark)
+target_compile_definitions(corvid_bench_geometry PRIVATE CORVID_SOURCE_DIR="${CORVID_SOURCE_DIR}")
+set_target_properties(corvid_bench_geometry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
