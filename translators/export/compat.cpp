@@ -120,6 +120,7 @@ class Compiler {
     }
     for (int obj : u_.objectsOf(vars[k].types)) {
       s[vars[k].name] = u_.objectName(obj);
+      if (!constantNames_.count(u_.objectName(obj))) usesProblemObjects_ = true;
       instantiate(vars, k + 1, s, f);
     }
     s.erase(vars[k].name);
@@ -160,6 +161,8 @@ class Compiler {
   std::map<std::string, std::string> complements_;  // original -> complement name
   std::string eqPred_, neqPred_;
   bool typesToPredicates_ = false;
+  std::set<std::string> constantNames_;
+  mutable bool usesProblemObjects_ = false;  // quantifier expansion put objects into actions
   CompatTask out_;
 };
 
@@ -434,6 +437,7 @@ CompatTask Compiler::run() {
                 "derived predicates cannot be compiled for the strips planner");
   if (!d_.derived.empty())
     out_.warnings.push_back("derived predicates are kept: the planner must support them");
+  for (const auto& c : d_.constants) constantNames_.insert(c.name);
   for (const auto& p : d_.predicates) usedPredicateNames_.insert(p.name);
   for (const auto& a : d_.actions) usedActionNames_.insert(a.name);
 
@@ -808,6 +812,14 @@ CompatTask Compiler::run() {
         }
         push(objPred, {n});
       }
+  }
+  if (usesProblemObjects_ && !o_.stripsProfile) {
+    // Expanded quantifiers name problem objects inside actions: the domain declares them.
+    for (const auto& obj : op.objects)
+      if (std::none_of(od.constants.begin(), od.constants.end(),
+                       [&](const pddl::TypedName& k) { return k.name == obj.name; }))
+        od.constants.push_back(obj);
+    op.objects.clear();
   }
   for (const auto& n : objectNames) out_.objects[n] = n;
   return out_;

@@ -37,7 +37,7 @@ namespace corvid::exporter {
 struct CompatOptions {
   bool stripsProfile = false;
   bool keepCosts = false;
-  int maxVariantsPerAction = 256;
+  int maxVariantsPerAction = 1024;
   long long maxInitFacts = 2000000;  ///< complement and static facts together
 };
 

@@ -20,7 +20,7 @@ ExportedTask exportTask(const pddl::Domain& domain, const pddl::Problem& problem
   pddl::Domain d = domain;
   pddl::Problem p = problem;
   if (!options.keepGeometric) {
-    out.droppedPredicates = geometricPredicatesOf(d);
+    out.droppedPredicates = geometricPredicatesOf(d, &p);
     dropPredicates(d, p, out.droppedPredicates);
   }
   if (options.compat || options.stripsProfile) {

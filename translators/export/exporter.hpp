@@ -22,7 +22,7 @@ struct ExportOptions {
   bool compat = false;         ///< compile away what weak planners lack
   bool stripsProfile = false;  ///< compat for the npm `strips` planner (implies compat)
   bool keepCosts = false;      ///< compat only: keep action costs instead of dropping them
-  int maxVariantsPerAction = 256;
+  int maxVariantsPerAction = 1024;
 };
 
 struct ExportedTask {

@@ -31,6 +31,16 @@ Effect dropIn(const Effect& e, const std::set<std::string>& preds) {
   return g;
 }
 
+void collectRead(const Formula& f, std::set<std::string>& out) {
+  if (f.kind == Formula::Kind::kAtom) out.insert(f.atom.predicate);
+  for (const auto& c : f.children) collectRead(c, out);
+}
+
+void collectRead(const Effect& e, std::set<std::string>& out) {
+  if (e.kind == Effect::Kind::kWhen) collectRead(e.condition, out);
+  for (const auto& c : e.children) collectRead(c, out);
+}
+
 }  // namespace
 
 const std::set<std::string>& geometricPredicates() {
@@ -39,7 +49,20 @@ const std::set<std::string>& geometricPredicates() {
   return names;
 }
 
-std::set<std::string> geometricPredicatesOf(const pddl::Domain& domain) {
+std::set<std::string> readPredicates(const pddl::Domain& domain, const pddl::Problem* problem) {
+  std::set<std::string> out;
+  for (const auto& a : domain.actions) {
+    collectRead(a.precondition, out);
+    collectRead(a.effect, out);
+  }
+  for (const auto& r : domain.derived) collectRead(r.body, out);
+  if (problem) collectRead(problem->goal, out);
+  return out;
+}
+
+std::set<std::string> geometricPredicatesOf(const pddl::Domain& domain,
+                                            const pddl::Problem* problem) {
+  const std::set<std::string> read = readPredicates(domain, problem);
   std::set<std::string> out;
   const std::string during = "-during";
   for (const auto& p : domain.predicates) {
@@ -47,7 +70,7 @@ std::set<std::string> geometricPredicatesOf(const pddl::Domain& domain) {
     if (base.size() > during.size() &&
         base.compare(base.size() - during.size(), during.size(), during) == 0)
       base = base.substr(0, base.size() - during.size());
-    if (geometricPredicates().count(base)) out.insert(p.name);
+    if (geometricPredicates().count(base) && !read.count(p.name)) out.insert(p.name);
   }
   return out;
 }

@@ -19,8 +19,14 @@ namespace corvid::exporter {
 const std::set<std::string>& geometricPredicates();
 
 /// The predicates of `domain` that are geometric by name (see geometricPredicates()),
-/// whether a plain or a "-during" form.
-std::set<std::string> geometricPredicatesOf(const pddl::Domain& domain);
+/// whether a plain or a "-during" form, and occur only in effects: a predicate that some
+/// precondition, `when` condition, derived rule or the goal reads is symbolic (e.g. the
+/// static `above` of miconic) and stays.
+std::set<std::string> geometricPredicatesOf(const pddl::Domain& domain,
+                                            const pddl::Problem* problem = nullptr);
+
+/// The predicates read by preconditions, `when` conditions, derived rules and the goal.
+std::set<std::string> readPredicates(const pddl::Domain& domain, const pddl::Problem* problem);
 
 /// Removes `predicates` from the domain and the problem (see the file comment).
 void dropPredicates(pddl::Domain& domain, pddl::Problem& problem,
