@@ -14,7 +14,8 @@ add_library(corvid_planners
   heuristics/relaxed_task.cpp
   heuristics/blind_heuristic.cpp
   heuristics/relaxation_heuristic.cpp
-  heuristics/lmcut_heuristic.cpp)
+  heuristics/lmcut_heuristic.cpp
+  plan_text.cpp)
 target_include_directories(corvid_planners PUBLIC ${CORVID_SOURCE_DIR} ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_planners PUBLIC corvid_common)
 

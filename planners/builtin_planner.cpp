@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <new>
 #include <stdexcept>
 
@@ -21,6 +22,12 @@ double peakMemoryMiB() {
     if (std::strncmp(line, "VmHWM:", 6) == 0) kib = std::strtod(line + 6, nullptr);
   std::fclose(f);
   return kib / 1024.0;
+}
+
+double processCpuSeconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return 0;
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 std::unique_ptr<Heuristic> makeHeuristic(const ComponentConfig& c, const SearchTask& task) {
@@ -58,8 +65,10 @@ PlanResult BuiltinPlanner::solve(const PlanningInput& input, const Limits& limit
   addSettings(search_, "search.", result.settings);
   result.settings.emplace_back("seed", std::to_string(seed_));
   Termination termination(limits);
+  const double cpuStart = processCpuSeconds();
   auto finish = [&](PlanResult& r) -> PlanResult& {
     r.stats.seconds = termination.elapsedSeconds();
+    r.stats.cpuSeconds = processCpuSeconds() - cpuStart;
     r.stats.peakMemoryMiB = peakMemoryMiB();
     return r;
   };

@@ -26,6 +26,9 @@ class BuiltinPlanner : public TaskPlanner {
 /// Builds the heuristic a validated config names, for `task`.
 std::unique_ptr<Heuristic> makeHeuristic(const ComponentConfig& config, const SearchTask& task);
 
+/// CPU time consumed by this process so far, in seconds.
+double processCpuSeconds();
+
 /// Peak resident memory of this process (VmHWM) in MiB, 0 when unknown.
 double peakMemoryMiB();
 

@@ -65,7 +65,8 @@ struct SearchStatistics {
   long long generated = 0;
   long long evaluated = 0;
   long long reopened = 0;
-  double seconds = 0;
+  double seconds = 0;            ///< wall-clock time of solve()
+  double cpuSeconds = 0;         ///< CPU time of this process during solve()
   double peakMemoryMiB = 0;
 };
 

@@ -63,7 +63,7 @@ SearchOutcome eagerSearch(SearchContext& ctx, Heuristic& h, const EagerOptions& 
     }
     int q = alternation.choose(open[0].empty(), !usePreferred || open[1].empty());
     if (q < 0) break;
-    Pending p = open[q].pop().payload;
+    Pending p = open[q].pop();
     SearchNode* node = &space[p.id];
     if (node->status != SearchNode::kOpen || p.g != node->g) continue;
     node->status = SearchNode::kClosed;

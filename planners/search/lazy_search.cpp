@@ -43,7 +43,7 @@ SearchOutcome lazySearch(SearchContext& ctx, Heuristic& h, const LazyOptions& op
       }
       int q = alternation.choose(open[0].empty(), !usePreferred || open[1].empty());
       if (q < 0) break;
-      Edge e = open[q].pop().payload;
+      Edge e = open[q].pop();
       const Cost g2 = space[e.parent].g + task.cost(e.op);
       if (g2 >= ctx.bound) continue;
       task.apply(registry.state(e.parent), e.op, buffer.data());

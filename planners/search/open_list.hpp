@@ -1,46 +1,54 @@
 #pragma once
 /// @file
-/// A binary-heap open list ordered by (primary key, secondary key, insertion order):
-/// FIFO among equal keys, so searches are deterministic.
+/// Open lists of the best-first searches and the alternation between two of them.
 
-#include <algorithm>
 #include <cstdint>
-#include <vector>
+#include <deque>
+#include <map>
+#include <utility>
 
 #include "planners/search/search_task.hpp"
 
 namespace corvid::planners {
 
+/// An open list ordered by (primary key, secondary key), FIFO among equal keys, as Fast
+/// Downward's tie-breaking lists: one FIFO bucket per distinct key pair (there are few),
+/// the buckets in an ordered map. Deterministic.
 template <class Payload>
 class OpenList {
  public:
-  struct Entry {
-    Cost primary, secondary;
-    std::uint64_t seq;
-    Payload payload;
-  };
   void push(Cost primary, Cost secondary, const Payload& p) {
-    heap_.push_back(Entry{primary, secondary, seq_++, p});
-    std::push_heap(heap_.begin(), heap_.end(), later);
+    const Key k{primary, secondary};
+    if (!last_ || lastKey_ != k) {
+      last_ = &buckets_[k];
+      lastKey_ = k;
+    }
+    last_->push_back(p);
+    ++size_;
   }
-  Entry pop() {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    Entry e = heap_.back();
-    heap_.pop_back();
-    return e;
+  /// Precondition: !empty().
+  Payload pop() {
+    auto it = buckets_.begin();
+    Payload p = it->second.front();
+    it->second.pop_front();
+    --size_;
+    if (it->second.empty()) {
+      if (last_ == &it->second) last_ = nullptr;
+      buckets_.erase(it);
+    }
+    return p;
   }
-  bool empty() const { return heap_.empty(); }
-  size_t size() const { return heap_.size(); }
-  size_t bytes() const { return heap_.capacity() * sizeof(Entry); }
+  bool empty() const { return size_ == 0; }
+  size_t size() const { return size_; }
+  /// Smallest primary key; precondition: !empty().
+  Cost minPrimary() const { return buckets_.begin()->first.first; }
 
  private:
-  static bool later(const Entry& a, const Entry& b) {
-    if (a.primary != b.primary) return a.primary > b.primary;
-    if (a.secondary != b.secondary) return a.secondary > b.secondary;
-    return a.seq > b.seq;
-  }
-  std::vector<Entry> heap_;
-  std::uint64_t seq_ = 0;
+  using Key = std::pair<Cost, Cost>;
+  std::map<Key, std::deque<Payload>> buckets_;
+  std::deque<Payload>* last_ = nullptr;
+  Key lastKey_{0, 0};
+  size_t size_ = 0;
 };
 
 /// Picks which of two queues (regular, preferred) to pop next: the one with the lowest

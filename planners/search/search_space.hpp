@@ -3,6 +3,7 @@
 /// Per-state bookkeeping of a search, indexed by StateId, and plan extraction.
 
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "planners/search/search_task.hpp"
@@ -18,22 +19,29 @@ struct SearchNode {
   Status status = kNew;
 };
 
+/// Nodes in fixed-size chunks, created on first access: growth never copies.
 class SearchSpace {
  public:
   SearchNode& operator[](StateId id) {
-    if (size_t(id) >= nodes_.size()) nodes_.resize(std::max<size_t>(size_t(id) + 1, nodes_.size() * 2));
-    return nodes_[id];
+    const size_t chunk = size_t(id) >> kChunkBits;
+    while (chunk >= chunks_.size()) chunks_.emplace_back(new SearchNode[kChunkSize]);
+    return chunks_[chunk][size_t(id) & (kChunkSize - 1)];
+  }
+  const SearchNode& at(StateId id) const {
+    return chunks_[size_t(id) >> kChunkBits][size_t(id) & (kChunkSize - 1)];
   }
   std::vector<task::OperatorId> trace(StateId goal) const {
     std::vector<task::OperatorId> plan;
-    for (StateId s = goal; nodes_[s].parent >= 0; s = nodes_[s].parent) plan.push_back(nodes_[s].op);
+    for (StateId s = goal; at(s).parent >= 0; s = at(s).parent) plan.push_back(at(s).op);
     std::reverse(plan.begin(), plan.end());
     return plan;
   }
-  size_t bytes() const { return nodes_.capacity() * sizeof(SearchNode); }
+  size_t bytes() const { return chunks_.size() * kChunkSize * sizeof(SearchNode); }
 
  private:
-  std::vector<SearchNode> nodes_;
+  static constexpr int kChunkBits = 14;
+  static constexpr size_t kChunkSize = size_t(1) << kChunkBits;
+  std::vector<std::unique_ptr<SearchNode[]>> chunks_;
 };
 
 }  // namespace corvid::planners

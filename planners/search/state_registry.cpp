@@ -38,23 +38,30 @@ void StateRegistry::grow() {
 std::pair<StateId, bool> StateRegistry::insert(const Word* s) {
   const std::uint32_t h = hash(s);
   size_t i = h & mask_;
-  const size_t bytesPerState = sizeof(Word) * size_t(numWords_);
   while (table_[i].id >= 0) {
-    if (table_[i].hash == h && std::memcmp(state(table_[i].id), s, bytesPerState) == 0)
-      return {table_[i].id, false};
+    if (table_[i].hash == h) {
+      const Word* other = state(table_[i].id);
+      int w = 0;
+      while (w < numWords_ && other[w] == s[w]) ++w;
+      if (w == numWords_) return {table_[i].id, false};
+    }
     i = (i + 1) & mask_;
   }
   if (size_ == std::numeric_limits<StateId>::max())
     throw std::length_error("state registry full");
   const StateId id = size_++;
-  pool_.insert(pool_.end(), s, s + numWords_);
+  if ((size_t(id) & kChunkMask) == 0)
+    chunks_.emplace_back(new Word[(kChunkMask + 1) * size_t(numWords_)]);
+  Word* dst = chunks_.back().get() + (size_t(id) & kChunkMask) * numWords_;
+  std::copy(s, s + numWords_, dst);
   table_[i] = Slot{h, id};
-  if (size_t(size_) * 10 > table_.size() * 7) grow();
+  if (size_t(size_) * 2 > table_.size()) grow();
   return {id, true};
 }
 
 size_t StateRegistry::bytes() const {
-  return pool_.capacity() * sizeof(Word) + table_.capacity() * sizeof(Slot);
+  return chunks_.size() * (kChunkMask + 1) * size_t(numWords_) * sizeof(Word) +
+         table_.capacity() * sizeof(Slot);
 }
 
 }  // namespace corvid::planners

@@ -5,6 +5,7 @@
 /// table that keeps each entry's 32-bit hash next to its id.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "planners/search/search_task.hpp"
@@ -17,7 +18,9 @@ class StateRegistry {
 
   /// Returns the id of `s` and whether it was new (then it was copied in).
   std::pair<StateId, bool> insert(const Word* s);
-  const Word* state(StateId id) const { return pool_.data() + size_t(id) * numWords_; }
+  const Word* state(StateId id) const {
+    return chunks_[size_t(id) >> kChunkBits].get() + (size_t(id) & kChunkMask) * numWords_;
+  }
   int size() const { return size_; }
   int numWords() const { return numWords_; }
   /// Bytes held by the pool and the table.
@@ -27,9 +30,12 @@ class StateRegistry {
   std::uint32_t hash(const Word* s) const;
   void grow();
 
+  // States live in fixed-size chunks: growing never copies them nor doubles the memory.
+  static constexpr int kChunkBits = 14;
+  static constexpr size_t kChunkMask = (size_t(1) << kChunkBits) - 1;
   int numWords_;
   int size_ = 0;
-  std::vector<Word> pool_;
+  std::vector<std::unique_ptr<Word[]>> chunks_;
   struct Slot {
     std::uint32_t hash;
     StateId id;  // -1 when empty
