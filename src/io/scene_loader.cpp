@@ -247,7 +247,18 @@ void readFrame(const Reader& rd, const YAML::Node& m, geometry::Scene& scene) {
 
 }  // namespace
 
+geometry::Scene parseScene(const std::string& text, const std::string& path);
+
 geometry::Scene loadSceneFromString(const std::string& text, const std::string& path) {
+  try {
+    return parseScene(text, path);
+  } catch (const YAML::Exception& e) {
+    // Conversions (e.g. `collides: maybe`) throw with the offending node's mark.
+    throw InputError(SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+}
+
+geometry::Scene parseScene(const std::string& text, const std::string& path) {
   Reader rd(path);
   YAML::Node root;
   try {

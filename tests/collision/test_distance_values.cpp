@@ -183,5 +183,21 @@ TEST(DistanceValues, TouchingAndPenetratingSsBoxes) {
   expectConsistent(r);
 }
 
+TEST(DistanceValues, DegenerateInputsGiveFiniteResults) {
+  // Coincident sphere centres: cores (points) coincide, depth = both radii.
+  DistanceResult r = shapeDistance(Shape::sphere(0.1), Pose(), Shape::sphere(0.05), Pose());
+  EXPECT_NEAR(r.distance, -0.15, 1e-12);
+  EXPECT_NEAR(r.normal.norm(), 1.0, 1e-12);
+  // Identical boxes at the same pose: depth along the thinnest axis.
+  const Shape box = Shape::ssBox(Eigen::Vector3d(0.3, 0.2, 0.1), 0.01);
+  r = shapeDistance(box, Pose(), box, Pose());
+  EXPECT_NEAR(r.distance, -0.1, 1e-9);
+  EXPECT_GT(std::abs(r.normal.z()), 1 - 1e-9);
+  // Parallel capsules touching along their length.
+  r = shapeDistance(Shape::capsule(0.2, 0.02), Pose(), Shape::capsule(0.2, 0.02), Pose::translation(0.04, 0, 0));
+  EXPECT_NEAR(r.distance, 0.0, 1e-12);
+  EXPECT_LT((r.normal + Eigen::Vector3d::UnitX()).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace corvid::collision

@@ -103,6 +103,7 @@ TEST(SceneLoader, ErrorsNameTheFileAndLine) {
   expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  q0: {elbow: 0.1}\n", 3, "no moving joint 'elbow'");
   expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  grippers: [hand]\n", 3, "no frame 'hand'");
   expectError("excludeCollisions:\n  - [a, b]\n", 2, "unknown frame 'a'");
+  expectError("frames:\n  - name: a\n    collides: maybe\n", 3, "bad conversion");
 }
 
 TEST(SceneLoader, MissingFileIsAnInputError) {
