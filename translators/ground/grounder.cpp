@@ -122,17 +122,22 @@ class Grounder {
     return true;
   }
 
+  /// Half-open ranges of tuple indices, one per positive literal of a body; the join uses
+  /// only the tuples inside them (semi-naive evaluation). Empty: every tuple.
+  using Ranges = std::vector<std::pair<int, int>>;
+
   /// Calls `cb` for every extension of `binding` to `vars` that satisfies the body over the
   /// current reachable atoms; `binding` is restored afterwards.
   void join(const Body& b, const std::vector<int>& vars, const std::vector<std::vector<char>>& mask,
-            std::vector<int>& binding, const std::function<void()>& cb) {
+            std::vector<int>& binding, const std::function<void()>& cb, const Ranges* ranges = nullptr) {
     std::vector<char> used(b.positives.size(), 0);
-    joinStep(b, vars, mask, binding, used, b.positives.size(), cb);
+    joinStep(b, vars, mask, binding, used, b.positives.size(), cb, ranges);
   }
 
   void joinStep(const Body& b, const std::vector<int>& vars,
                 const std::vector<std::vector<char>>& mask, std::vector<int>& binding,
-                std::vector<char>& used, std::size_t left, const std::function<void()>& cb) {
+                std::vector<char>& used, std::size_t left, const std::function<void()>& cb,
+                const Ranges* ranges) {
     if (left == 0) {
       enumerateFree(b, vars, 0, mask, binding, cb);
       return;
@@ -145,7 +150,8 @@ class Grounder {
       const NLiteral& l = *b.positives[i];
       int nb = 0;
       for (Arg a : l.args) nb += bound(a, binding) ? 1 : 0;
-      std::size_t size = rel_[l.predicate].tuples.size();
+      std::size_t size = ranges ? static_cast<std::size_t>((*ranges)[i].second - (*ranges)[i].first)
+                                : rel_[l.predicate].tuples.size();
       if (nb == static_cast<int>(l.args.size())) size = 0;  // a plain membership test
       if (best < 0 || size < bestSize || (size == bestSize && nb > bestBound)) {
         best = static_cast<int>(i);
@@ -155,11 +161,14 @@ class Grounder {
     }
     const NLiteral& l = *b.positives[best];
     const Relation& r = rel_[l.predicate];
+    const int lo = ranges ? (*ranges)[best].first : 0;
+    const int hi = ranges ? (*ranges)[best].second : static_cast<int>(r.tuples.size());
     used[best] = 1;
     if (bestBound == static_cast<int>(l.args.size())) {
       scratch_.resize(l.args.size());
       for (std::size_t i = 0; i < l.args.size(); ++i) scratch_[i] = value(l.args[i], binding);
-      if (r.find(scratch_) >= 0) joinStep(b, vars, mask, binding, used, left - 1, cb);
+      int id = r.find(scratch_);
+      if (id >= lo && id < hi) joinStep(b, vars, mask, binding, used, left - 1, cb, ranges);
       used[best] = 0;
       return;
     }
@@ -169,12 +178,18 @@ class Grounder {
       const auto& list = r.byPos[i][value(l.args[i], binding)];
       if (!candidates || list.size() < candidates->size()) candidates = &list;
     }
-    const std::size_t count = candidates ? candidates->size() : r.tuples.size();
-    std::vector<int> newly;
-    for (std::size_t c = 0; c < count; ++c) {
+    std::size_t first = static_cast<std::size_t>(lo), last = static_cast<std::size_t>(hi);
+    if (candidates) {
+      first = static_cast<std::size_t>(std::lower_bound(candidates->begin(), candidates->end(), lo) - candidates->begin());
+      last = static_cast<std::size_t>(std::lower_bound(candidates->begin(), candidates->end(), hi) - candidates->begin());
+    }
+    int newly[16];
+    std::vector<int> newlyBig;
+    for (std::size_t c = first; c < last; ++c) {
       const std::vector<int>& tup = r.tuples[candidates ? (*candidates)[c] : c];
       bool ok = true;
-      newly.clear();
+      std::size_t numNew = 0;
+      newlyBig.clear();
       for (std::size_t i = 0; i < l.args.size() && ok; ++i) {
         Arg a = l.args[i];
         if (isObjectArg(a)) {
@@ -185,15 +200,15 @@ class Grounder {
           ok = false;
         } else {
           binding[a] = tup[i];
-          newly.push_back(a);
+          if (numNew < 16)
+            newly[numNew++] = a;
+          else
+            newlyBig.push_back(a);
         }
       }
-      if (ok && filtersHold(b, binding)) {
-        std::vector<int> mine = newly;
-        joinStep(b, vars, mask, binding, used, left - 1, cb);
-        newly = std::move(mine);
-      }
-      for (int v : newly) binding[v] = -1;
+      if (ok && filtersHold(b, binding)) joinStep(b, vars, mask, binding, used, left - 1, cb, ranges);
+      for (std::size_t k = 0; k < numNew; ++k) binding[newly[k]] = -1;
+      for (int v : newlyBig) binding[v] = -1;
     }
     used[best] = 0;
   }
@@ -219,68 +234,115 @@ class Grounder {
     Body pre;
     std::vector<Body> effects;
     std::vector<std::vector<char>> mask;
-    std::vector<int> preds;  ///< predicates whose growth can enable more bindings
-    std::vector<std::size_t> seen;
   };
 
-  void explore() {
-    const std::size_t numOps = t_.operators.size();
-    ops_.resize(numOps);
-    for (std::size_t i = 0; i < numOps; ++i) {
+  /// One rule of the relaxed exploration: when the body holds, the heads become reachable.
+  struct Rule {
+    Body body;
+    std::vector<int> vars;
+    const std::vector<std::vector<char>>* mask = nullptr;
+    std::vector<const NLiteral*> heads;
+    std::vector<int> seen;  ///< per positive literal: relation size at the last evaluation
+    bool evaluated = false;
+  };
+
+  static void append(Body* to, const Body& from) {
+    to->positives.insert(to->positives.end(), from.positives.begin(), from.positives.end());
+    to->filters.insert(to->filters.end(), from.filters.begin(), from.filters.end());
+  }
+
+  std::vector<Rule> makeRules() {
+    std::vector<Rule> rules;
+    for (std::size_t i = 0; i < t_.operators.size(); ++i) {
       const NOperator& op = t_.operators[i];
       OpPlan& pl = ops_[i];
-      pl.pre = split(op.precondition);
-      for (const NEffect& e : op.effects) pl.effects.push_back(split(e.condition));
+      Rule main;
+      main.body = pl.pre;
+      main.vars = op.preVars;
+      main.mask = &pl.mask;
+      for (std::size_t e = 0; e < op.effects.size(); ++e) {
+        const NEffect& eff = op.effects[e];
+        if (eff.literal.negated) continue;
+        if (eff.vars.empty() && eff.condition.empty()) {
+          main.heads.push_back(&eff.literal);
+          continue;
+        }
+        // Conditional and universal effects: their own rule over precondition and condition.
+        Rule r;
+        r.body = pl.pre;
+        append(&r.body, pl.effects[e]);
+        r.vars = op.preVars;
+        r.vars.insert(r.vars.end(), eff.vars.begin(), eff.vars.end());
+        r.mask = &pl.mask;
+        r.heads.push_back(&eff.literal);
+        rules.push_back(std::move(r));
+      }
+      if (!main.heads.empty()) rules.push_back(std::move(main));
+    }
+    for (std::size_t i = 0; i < t_.axioms.size(); ++i) {
+      Rule r;
+      r.body = axs_[i].pre;
+      r.vars = t_.axioms[i].vars;
+      r.mask = &axs_[i].mask;
+      r.heads.push_back(&axiomHeads_[i]);
+      rules.push_back(std::move(r));
+    }
+    return rules;
+  }
+
+  /// Semi-naive fixpoint: each evaluation of a rule only enumerates the bindings that use at
+  /// least one atom added since its previous evaluation.
+  void explore() {
+    ops_.resize(t_.operators.size());
+    for (std::size_t i = 0; i < t_.operators.size(); ++i) {
+      OpPlan& pl = ops_[i];
+      pl.pre = split(t_.operators[i].precondition);
+      for (const NEffect& e : t_.operators[i].effects) pl.effects.push_back(split(e.condition));
       pl.mask = masks(t_.operatorVars[i]);
-      for (const NLiteral* l : pl.pre.positives) pl.preds.push_back(l->predicate);
-      for (const Body& e : pl.effects)
-        for (const NLiteral* l : e.positives) pl.preds.push_back(l->predicate);
     }
     axs_.resize(t_.axioms.size());
+    axiomHeads_.resize(t_.axioms.size());
     for (std::size_t i = 0; i < t_.axioms.size(); ++i) {
-      OpPlan& pl = axs_[i];
-      pl.pre = split(t_.axioms[i].body);
-      pl.mask = masks(t_.axiomVars[i]);
-      for (const NLiteral* l : pl.pre.positives) pl.preds.push_back(l->predicate);
+      axs_[i].pre = split(t_.axioms[i].body);
+      axs_[i].mask = masks(t_.axiomVars[i]);
+      axiomHeads_[i] = NLiteral{t_.axioms[i].head, t_.axioms[i].headArgs, false};
     }
+    std::vector<Rule> rules = makeRules();
     std::vector<std::pair<int, std::vector<int>>> pending;
-    auto changedSince = [&](OpPlan& pl, bool first) {
-      bool changed = first;
-      for (std::size_t k = 0; k < pl.preds.size(); ++k)
-        changed = changed || rel_[pl.preds[k]].tuples.size() != pl.seen[k];
-      if (!changed) return false;
-      for (std::size_t k = 0; k < pl.preds.size(); ++k) pl.seen[k] = rel_[pl.preds[k]].tuples.size();
-      return true;
-    };
-    for (auto* group : {&ops_, &axs_})
-      for (OpPlan& pl : *group) pl.seen.assign(pl.preds.size(), 0);
-    for (bool first = true, grew = true; grew; first = false) {
+    std::vector<int> tup;
+    for (bool grew = true; grew;) {
       grew = false;
-      for (std::size_t i = 0; i < numOps; ++i) {
-        OpPlan& pl = ops_[i];
-        if (!changedSince(pl, first)) continue;
-        const NOperator& op = t_.operators[i];
-        std::vector<int> binding(t_.operatorVars[i].types.size(), -1);
-        join(pl.pre, op.preVars, pl.mask, binding, [&] {
-          for (std::size_t e = 0; e < op.effects.size(); ++e) {
-            const NEffect& eff = op.effects[e];
-            if (eff.literal.negated) continue;
-            join(pl.effects[e], eff.vars, pl.mask, binding, [&] {
-              pending.push_back({eff.literal.predicate, objects(eff.literal.args, binding)});
-            });
+      for (Rule& rule : rules) {
+        const std::size_t k = rule.body.positives.size();
+        std::vector<int> now(k);
+        for (std::size_t i = 0; i < k; ++i)
+          now[i] = static_cast<int>(rel_[rule.body.positives[i]->predicate].tuples.size());
+        auto emit = [&](const std::vector<int>& binding) {
+          for (const NLiteral* h : rule.heads) {
+            tup.resize(h->args.size());
+            for (std::size_t a = 0; a < h->args.size(); ++a) tup[a] = value(h->args[a], binding);
+            if (rel_[h->predicate].find(tup) < 0) pending.push_back({h->predicate, tup});
           }
-        });
-        for (auto& [pred, tup] : pending) grew = rel_[pred].add(tup, numObjects_) || grew;
-        pending.clear();
-      }
-      for (std::size_t i = 0; i < axs_.size(); ++i) {
-        OpPlan& pl = axs_[i];
-        if (!changedSince(pl, first)) continue;
-        const NAxiom& ax = t_.axioms[i];
-        std::vector<int> binding(t_.axiomVars[i].types.size(), -1);
-        join(pl.pre, ax.vars, pl.mask, binding,
-             [&] { pending.push_back({ax.head, objects(ax.headArgs, binding)}); });
-        for (auto& [pred, tup] : pending) grew = rel_[pred].add(tup, numObjects_) || grew;
+        };
+        std::vector<int> binding(rule.mask->size(), -1);
+        if (!rule.evaluated) {
+          Ranges all(k);
+          for (std::size_t i = 0; i < k; ++i) all[i] = {0, now[i]};
+          join(rule.body, rule.vars, *rule.mask, binding, [&] { emit(binding); }, &all);
+          rule.evaluated = true;
+        } else {
+          for (std::size_t i = 0; i < k; ++i) {
+            if (now[i] == rule.seen[i]) continue;
+            Ranges ranges(k);
+            for (std::size_t j = 0; j < k; ++j)
+              ranges[j] = j < i ? std::make_pair(0, rule.seen[j])
+                        : j == i ? std::make_pair(rule.seen[j], now[j])
+                                 : std::make_pair(0, now[j]);
+            join(rule.body, rule.vars, *rule.mask, binding, [&] { emit(binding); }, &ranges);
+          }
+        }
+        rule.seen = now;
+        for (auto& [pred, t] : pending) grew = rel_[pred].add(t, numObjects_) || grew;
         pending.clear();
       }
     }
@@ -505,6 +567,7 @@ class Grounder {
   std::map<std::pair<std::string, std::vector<int>>, double> values_;
   std::vector<OpPlan> ops_;
   std::vector<OpPlan> axs_;
+  std::vector<NLiteral> axiomHeads_;
   mutable std::vector<int> scratch_;
 };
 

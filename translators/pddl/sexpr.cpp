@@ -72,7 +72,9 @@ std::vector<SExpr> readSExprs(const std::string& text, const std::string& file) 
     SExpr e;
     e.loc = loc;
     std::size_t start = i;
-    while (i < n && !isDelimiter(text[i])) ++i;
+    // A '?' starts a new token, as in other PDDL readers: "(aircraft?a)" is "aircraft ?a".
+    ++i;
+    while (i < n && !isDelimiter(text[i]) && text[i] != '?') ++i;
     e.symbol.reserve(i - start);
     for (std::size_t k = start; k < i; ++k)
       e.symbol.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[k]))));

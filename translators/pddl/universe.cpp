@@ -15,17 +15,9 @@ Universe::Universe(const Domain& domain, const Problem* problem) {
     typeIds_[name] = id;
     return id;
   };
-  std::unordered_map<std::string, Loc> firstDecl;
-  for (const TypedName& t : domain.types) {
-    if (t.name == "object") continue;
-    auto prev = firstDecl.find(t.name);
-    if (prev != firstDecl.end())
-      throw InputError(domain.where(t.loc),
-                       "duplicate type '" + t.name + "' (first declared at line " +
-                           std::to_string(prev->second.line) + ")");
-    firstDecl[t.name] = t.loc;
-    declare(t.name);
-  }
+  // A type may be declared more than once; its parents accumulate (IPC domains do that).
+  for (const TypedName& t : domain.types)
+    if (t.name != "object") declare(t.name);
   for (const TypedName& t : domain.types)
     for (const std::string& p : t.types) declare(p);
   const int n = numTypes();
