@@ -1,0 +1,148 @@
+// `corvid solve`: LGP with multi-bound tree search on a physical PDDL task and a scene.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli/command.hpp"
+#include "common/args.hpp"
+#include "common/diagnostics.hpp"
+#include "common/exit_codes.hpp"
+#include "lgp/lgp_task.hpp"
+#include "lgp/mbts.hpp"
+#include "lgp/results.hpp"
+#include "translators/load.hpp"
+#include "translators/pddl/parser.hpp"
+#ifdef CORVID_LGP_HAVE_PATHOPT
+#include "io/scene_loader.hpp"
+#include "lgp/pathopt_evaluator.hpp"
+#include "pathopt/path_options.hpp"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(int argc, char** argv) {
+  using namespace corvid;
+  std::string first, second, scenePath, outDir, planner = "mbts";
+  std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
+  double timeLimit = 60, boundTimeLimit = 10, phaseDuration = 0.5;
+  int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
+  long long seed = 1;
+  bool quiet = false, noCollisions = false, noGeneralise = false;
+  ArgParser args("corvid solve",
+                 "Finds physically consistent manipulation plans by Logic-Geometric "
+                 "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
+                 "PROBLEM_DIR` for a folder with problem.pddl and scene.yaml (and optionally "
+                 "domain.pddl; otherwise domains/physical.pddl). Writes DIR/summary.json and "
+                 "DIR/solution-k/{plan.txt,trajectory.json} as solutions are found.");
+  args.positional("domain-or-dir", &first, "domain PDDL file, or a problem folder");
+  args.positional("problem", &second, "problem PDDL file (with a domain file)", false);
+  args.option("scene", &scenePath, "scene YAML (default: PROBLEM_DIR/scene.yaml)");
+  args.option("time-limit", &timeLimit, "wall seconds for the whole search", 0, 1e6);
+  args.option("solutions", &solutions, "stop after this many solutions", 1, 1000000);
+  args.option("out", &outDir, "result folder (default: results/<problem folder or name>)");
+  args.option("seed", &seed, "random seed of the bound solves", 0, 4294967295LL);
+  args.option("threads", &threads, "parallel bound solves (0 = all cores)", 0, 1024);
+  args.option("steps-per-phase", &stepsPerPhase, "P3 slices per action phase", 2, 1000);
+  args.option("phase-duration", &phaseDuration, "seconds per action phase", 0.01, 100);
+  args.option("bound-time-limit", &boundTimeLimit, "wall seconds per bound solve", 0.01, 1e5);
+  args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
+  args.option("planner", &planner, "decision-tree search", {"mbts"});
+  args.option("domains-dir", &domainsDir, "where domains/physical.pddl lives (short form)");
+  args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
+  args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
+  args.flag("quiet", &quiet, "no progress on stderr");
+  if (!args.parse(argc, argv)) return 0;
+
+  std::string domainPath, problemPath, name;
+  if (second.empty()) {
+    if (!fs::is_directory(first))
+      throw UsageError("'" + first + "' is not a folder; give DOMAIN PROBLEM --scene SCENE or "
+                       "a problem folder");
+    problemPath = (fs::path(first) / "problem.pddl").string();
+    domainPath = fs::exists(fs::path(first) / "domain.pddl")
+                     ? (fs::path(first) / "domain.pddl").string()
+                     : (fs::path(domainsDir) / "physical.pddl").string();
+    if (scenePath.empty()) scenePath = (fs::path(first) / "scene.yaml").string();
+    fs::path p = fs::absolute(first).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();
+    name = p.parent_path().filename().string() + "-" + p.filename().string();
+  } else {
+    domainPath = first;
+    problemPath = second;
+    if (scenePath.empty()) throw UsageError("--scene SCENE is required with DOMAIN PROBLEM");
+    name = fs::path(problemPath).stem().string();
+  }
+  if (outDir.empty()) outDir = (fs::path("results") / name).string();
+
+  pddl::Domain domain = pddl::parseDomainFile(domainPath);
+  pddl::Problem problem = pddl::parseProblemFile(problemPath, domain);
+  task::GroundTask ground = translators::groundTask(domain, problem);
+
+#ifdef CORVID_LGP_HAVE_PATHOPT
+  geometry::Scene scene = io::loadScene(scenePath);
+  lgp::TranslateOptions to;
+  for (const auto& f : scene.frames()) to.sceneFrames.push_back(f.name);
+  lgp::LgpTask lgpTask = lgp::translateLgpTask(domain, problem, ground, to);
+
+  pathopt::PathOptions po;
+  po.slicesPerPhase = stepsPerPhase;
+  po.phaseDuration = phaseDuration;
+  po.timeLimit = boundTimeLimit;
+  po.collisionAvoidance = !noCollisions;
+  std::string bad = po.validate();
+  if (!bad.empty()) throw UsageError(bad);
+  lgp::PathoptEvaluator evaluator(scene, lgpTask, po);
+
+  lgp::SearchOptions so;
+  so.timeLimit = timeLimit;
+  so.solutions = solutions;
+  so.seed = static_cast<std::uint64_t>(seed);
+  so.threads = threads;
+  so.maxDepth = maxDepth;
+  so.generalise = !noGeneralise;
+  so.progress = quiet ? nullptr : &std::cerr;
+
+  lgp::SummaryInfo info;
+  info.domainFile = domainPath;
+  info.problemFile = problemPath;
+  info.sceneFile = scenePath;
+  info.settings = args.settings();
+  info.goal = lgpTask.goalText;
+  fs::create_directories(outDir);
+  auto onSolution = [&](const lgp::SearchResult& r, int k) {
+    lgp::writeSolution(outDir, r, k);
+    lgp::writeSummary(outDir, r, info, false);
+    if (!quiet)
+      std::fprintf(stderr, "solution %d at %.2fs: cost %.4g  %s\n", k + 1, r.solutions[k].time,
+                   r.solutions[k].cost, lgp::skeletonText(r.solutions[k].skeleton).c_str());
+  };
+  lgp::SearchResult result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);
+  lgp::writeSummary(outDir, result, info, true);
+
+  std::printf("status %s, %zu solution(s), %lld nodes, bounds P1 %lld P2 %lld P3 %lld, %.2f s\n",
+              lgp::searchStatusName(result.status), result.solutions.size(), result.stats.nodes,
+              result.stats.bounds[0], result.stats.bounds[1], result.stats.bounds[2],
+              result.stats.elapsed);
+  for (int k : result.ranking()) {
+    const auto& s = result.solutions[k];
+    std::printf("  solution-%d  cost %-10.4g found at %6.2fs  %s\n", k + 1, s.cost, s.time,
+                lgp::skeletonText(s.skeleton).c_str());
+  }
+  std::printf("results in %s\n", outDir.c_str());
+  if (!result.solutions.empty()) return toInt(ExitCode::kSuccess);
+  return toInt(result.status == lgp::SearchStatus::kTimeLimit ? ExitCode::kTimeout
+                                                              : ExitCode::kNoPlanIncomplete);
+#else
+  (void)ground;
+  std::cerr << "corvid solve: this build has no path optimisation (src/pathopt); cannot "
+               "evaluate bounds\n";
+  return toInt(ExitCode::kUnsupported);
+#endif
+}
+
+}  // namespace
+
+CORVID_COMMAND(solve, "find physical manipulation plans (LGP, multi-bound tree search)", run);

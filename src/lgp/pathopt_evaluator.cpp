@@ -1,0 +1,105 @@
+#include "lgp/pathopt_evaluator.hpp"
+
+#include <algorithm>
+
+#include "pathopt/bound.hpp"
+
+namespace corvid::lgp {
+
+namespace {
+
+class PathoptWorker : public BoundWorker {
+ public:
+  PathoptWorker(const geometry::Scene& scene, const LgpTask& task,
+                const pathopt::PathOptions& options)
+      : scene_(scene), task_(task), options_(options) {}
+
+  BoundOutcome evaluate(const BoundJob& job) override {
+    pathopt::PathOptions o = options_;
+    o.seed = static_cast<unsigned>(job.seed & 0xffffffffu);
+    if (job.timeLimit > 0) o.timeLimit = std::min(o.timeLimit, job.timeLimit);
+    const pathopt::BoundResult* init = nullptr;
+    if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
+      init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());
+    auto r = std::make_shared<pathopt::BoundResult>(
+        pathopt::solveBound(scene_, *job.skeleton, job.level, o, init));
+    BoundOutcome out;
+    out.feasible = r->feasible;
+    out.cost = r->cost;
+    out.eqViolation = r->equalityViolation;
+    out.ineqViolation = r->inequalityViolation;
+    out.iterations = r->iterations;
+    out.seconds = r->seconds;
+    out.status = pathopt::boundStatusName(r->status);
+    if (!r->message.empty() && !r->feasible) out.status += ": " + r->message;
+    if (job.level == pathopt::BoundLevel::kPath && r->feasible)
+      out.trajectory = std::make_shared<Trajectory>(
+          makeTrajectory(scene_, *job.skeleton, *r, task_, o.gravity));
+    if (job.level == pathopt::BoundLevel::kSequence && r->feasible) out.warmStart = r;
+    return out;
+  }
+
+ private:
+  const geometry::Scene& scene_;
+  const LgpTask& task_;
+  pathopt::PathOptions options_;
+};
+
+}  // namespace
+
+PathoptEvaluator::PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
+                                   const pathopt::PathOptions& options)
+    : scene_(scene), task_(task), options_(options) {}
+
+std::unique_ptr<BoundWorker> PathoptEvaluator::makeWorker() const {
+  return std::make_unique<PathoptWorker>(scene_, task_, options_);
+}
+
+Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,
+                          const pathopt::BoundResult& r, const LgpTask& task, double gravity) {
+  Trajectory t;
+  t.dt = r.dt;
+  t.gravity = {0.0, 0.0, -gravity};
+  t.slices = static_cast<int>(r.slices.size());
+  for (std::size_t k = 0; k < skeleton.steps.size(); ++k) {
+    const auto& st = skeleton.steps[k];
+    int slice = k < r.switchSlices.size() ? r.switchSlices[k] : -1;
+    t.skeleton.push_back({st.action, st.args, slice, st.effects});
+  }
+  for (int f = 0; f < scene.numFrames(); ++f) {
+    const geometry::Frame& fr = scene.frame(f);
+    bool gripper = fr.hasRole(geometry::kRoleGripper);
+    if (!gripper && (fr.hasRole(geometry::kRoleRobot) || !fr.shape.hasGeometry())) continue;
+    TrajectoryFrame out;
+    out.name = fr.name;
+    out.shape = fr.shape.hasGeometry() ? geometry::shapeTypeName(fr.shape.type) : "sphere";
+    out.size = {fr.shape.size.x(), fr.shape.size.y(), fr.shape.size.z()};
+    out.radius = fr.shape.radius;
+    out.mass = fr.mass;
+    out.color = {fr.colour[0], fr.colour[1], fr.colour[2], fr.colour[3]};
+    out.role = gripper ? "gripper"
+               : fr.hasRole(geometry::kRoleObject) ? "object"
+                                                   : "fixed";
+    bool hasModes = false;
+    for (const auto& s : r.slices) {
+      const geometry::Pose& p = s.poses.at(static_cast<std::size_t>(f));
+      out.poses.push_back({p.pos.x(), p.pos.y(), p.pos.z(), p.rot.w(), p.rot.x(), p.rot.y(),
+                           p.rot.z()});
+      std::string m = static_cast<std::size_t>(f) < s.modes.size() ? s.modes[f] : "";
+      hasModes = hasModes || !m.empty();
+      out.modes.push_back(m);
+    }
+    if (!hasModes || gripper) out.modes.clear();
+    // Gripper frames are points for collision purposes; keep their geometry if any.
+    t.frames.push_back(std::move(out));
+  }
+  t.cost = r.cost;
+  t.eqViolation = r.equalityViolation;
+  t.ineqViolation = r.inequalityViolation;
+  for (std::size_t i = 0; i < task.goal.size(); ++i)
+    t.goal.push_back({task.goalText[i], task.goal[i].predicate, task.goal[i].frames,
+                      task.goal[i].negated});
+  return t;
+}
+
+}  // namespace corvid::lgp

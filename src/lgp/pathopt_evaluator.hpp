@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The bound evaluator of real solves: each job is pathopt::solveBound on the scene; a P3
+/// job is initialised from the node's P2 result; feasible P3 results become trajectories.
+
+#include <vector>
+
+#include "geometry/scene.hpp"
+#include "lgp/bound_evaluator.hpp"
+#include "lgp/lgp_task.hpp"
+#include "pathopt/bound.hpp"
+#include "pathopt/path_options.hpp"
+
+namespace corvid::lgp {
+
+class PathoptEvaluator : public BoundEvaluator {
+ public:
+  /// `scene` and `task` must outlive the evaluator. `options.seed` is replaced per job.
+  PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
+                   const pathopt::PathOptions& options);
+  std::unique_ptr<BoundWorker> makeWorker() const override;
+
+ private:
+  const geometry::Scene& scene_;
+  const LgpTask& task_;
+  pathopt::PathOptions options_;
+};
+
+/// The trajectory file of a P3 result: every frame with geometry that is not a robot link
+/// (objects, supports, tools) plus the grippers, their poses and modes per slice.
+Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,
+                          const pathopt::BoundResult& result, const LgpTask& task,
+                          double gravity);
+
+}  // namespace corvid::lgp
