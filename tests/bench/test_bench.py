@@ -453,16 +453,35 @@ class Runs(Workspace):
         self.assertNotEqual(missing.returncode, 0)
 
     def test_plots(self):
-        self.problem("a", "cost 4")
-        self.lgp_problem("p1", "solutions 3")
-        path = self.suite(lgp=True, planners=[{"name": "plain"}, {"name": "mbts", "kind": "lgp"}])
-        self.run_suite(path, "--jobs", "2")
-        plots = os.path.join(self.dir, "out", "plots")
+        from corvid_bench import plots
+        lgp = {"solutions": [{"time": 0.5, "cost": 9.0, "p2_cost": 7.0},
+                             {"time": 2.0, "cost": 6.0, "p2_cost": 5.5}],
+               "bound_times": [{"level": "P1", "depth": 1, "feasible": True, "count": 4,
+                                "seconds": 0.2},
+                               {"level": "P1", "depth": 2, "feasible": False, "count": 2,
+                                "seconds": 0.3},
+                               {"level": "P3", "depth": 2, "feasible": True, "count": 1,
+                                "seconds": 1.5}]}
+        rs = [dict(rec("mbts", "p1", 1, True, 6.0, 0.5, domain="rss18", limit=10.0), lgp=lgp),
+              dict(rec("mbts", "p1", 2, True, 6.0, 0.5, domain="rss18", limit=10.0), lgp=lgp),
+              rec("plain", "a", 1, True, 4.0, 0.2, limit=10.0)]
+        scores.score_records(rs)
+        folder = os.path.join(self.dir, "plots")
+        written = plots.all_plots(rs, folder)
+        self.assertEqual(sorted(os.path.basename(p) for p in written), sorted(
+            "%s.%s" % (n, e) for n in ("cost-over-time", "bound-times-mbts", "scores")
+            for e in ("png", "svg")))
         for name in ("cost-over-time", "bound-times-mbts", "scores"):
-            with open(os.path.join(plots, name + ".png"), "rb") as f:
+            with open(os.path.join(folder, name + ".png"), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
-            with open(os.path.join(plots, name + ".svg")) as f:
+            with open(os.path.join(folder, name + ".svg")) as f:
                 self.assertIn("<svg", f.read(2000))
+        self.assertEqual(plots._steps([(0.5, 9.0), (1.0, 9.5), (2.0, 6.0)], 10.0),
+                         ([0.5, 2.0, 2.0, 10.0], [9.0, 9.0, 6.0, 6.0]))
+
+    def test_report_links_the_plots(self):
+        self.problem("a", "cost 4")
+        self.run_suite(self.suite(), "--jobs", "1")
         with open(os.path.join(self.dir, "out", "report.html")) as f:
             self.assertIn("plots/scores.png", f.read())
 

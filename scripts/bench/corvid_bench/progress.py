@@ -39,7 +39,7 @@ class Progress:
             return 0.0
         if not self.durations:
             return None
-        mean = sum(self.durations) / len(self.durations)
+        mean = min(sum(self.durations) / len(self.durations), self.time_limit)
         return remaining * mean / max(1, min(self.jobs, remaining))
 
     def line(self, running):
@@ -48,7 +48,10 @@ class Progress:
         eta = self.eta_seconds(running)
         return "[%s%s] %d/%d done, %d running, %d failed, %s left" % (
             "#" * filled, "." * (self.width - filled), self.done, self.total, running,
-            self.failed, "?" if eta is None else "~" + _clock(eta))
+            self.failed,
+            # Before any run has finished, the limits bound what is left.
+            "<=" + _clock((self.total - self.done) * self.time_limit / max(1, self.jobs))
+            if eta is None else "~" + _clock(eta))
 
     def show(self, running):
         if self.quiet or (self.done == self.total and not running):
