@@ -127,7 +127,8 @@ PlanResult BuiltinPlanner::solve(const PlanningInput& input, const Limits& limit
       o.seed = seed_;
       out = lazySearch(ctx, *h, o);
     } else if (s == "anytime") {
-      out = anytimeSearch(ctx, *h, search_.flag("preferred"), record);
+      auto improve = makeHeuristic(search_.heuristic("improve"), task);
+      out = anytimeSearch(ctx, *h, *improve, search_.flag("preferred"), record);
     } else {
       throw std::logic_error("search without implementation: " + s);
     }

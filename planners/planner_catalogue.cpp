@@ -53,10 +53,12 @@ const std::vector<ComponentDeclaration>& searchDeclarations() {
          "shuffle successors (with --seed); the only randomised choice"}}},
       {"bfs", "breadth-first search, goal test at generation; optimal in plan length", {}},
       {"anytime",
-       "anytime: lazy greedy search with preferred operators, then restarting weighted A* "
-       "with w = 5, 3, 2, 1 (then A* repeated) pruning states whose g reaches the best "
-       "cost so far, until the limit or the search space is exhausted",
-       {heuristicOption("ff", "heuristic of every phase"),
+       "anytime: lazy greedy search on h with preferred operators, then restarting "
+       "weighted A* on `improve` with w = 5, 3, 2, 1 (then A* repeated) pruning states whose "
+       "g reaches the best cost so far, until the limit or the search space is exhausted",
+       {heuristicOption("ff", "heuristic of the first (lazy greedy) phase"),
+        {"improve", Kind::kHeuristic, "ff(cost=plusone)", 0, 0, {},
+         "heuristic of the weighted A* phases (cost-aware)"},
         {"preferred", Kind::kBool, "true", 0, 0, {}, "preferred operators in every phase"}}},
   };
   return decls;

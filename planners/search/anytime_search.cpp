@@ -2,11 +2,12 @@
 
 namespace corvid::planners {
 
-SearchOutcome anytimeSearch(SearchContext& ctx, Heuristic& h, bool preferred,
+SearchOutcome anytimeSearch(SearchContext& ctx, Heuristic& first, Heuristic& improve,
+                            bool preferred,
                             const std::function<void(const SearchOutcome&)>& onPlan) {
   LazyOptions lazy;
   lazy.preferred = preferred;
-  SearchOutcome best = lazySearch(ctx, h, lazy);
+  SearchOutcome best = lazySearch(ctx, first, lazy);
   if (best.status != PlanStatus::kSolved) return best;
   onPlan(best);
   const double weights[] = {5, 3, 2, 1};
@@ -17,9 +18,9 @@ SearchOutcome anytimeSearch(SearchContext& ctx, Heuristic& h, bool preferred,
     eager.preferred = preferred;
     eager.boost = 1000;
     eager.reopenClosed = true;
-    eager.pruneWithH = h.admissible();
+    eager.pruneWithH = improve.admissible();
     ctx.bound = best.cost;
-    SearchOutcome next = eagerSearch(ctx, h, eager);
+    SearchOutcome next = eagerSearch(ctx, improve, eager);
     if (next.status == PlanStatus::kSolved) {
       best = next;
       onPlan(best);

@@ -96,6 +96,11 @@ SearchOutcome eagerSearch(SearchContext& ctx, Heuristic& h, const EagerOptions& 
       auto [id, isNew] = registry.insert(buffer.data());
       SearchNode& succ = space[id];
       if (isNew) {
+        // One expansion may evaluate thousands of successors: keep the limits honest.
+        if (ctx.termination.reached(ctx.stats.expanded)) {
+          out.status = ctx.termination.why();
+          return out;
+        }
         ++ctx.stats.evaluated;
         succ.h = h.evaluate(buffer.data(), nullptr);
         if (succ.h >= Heuristic::kDeadEnd) {

@@ -62,12 +62,14 @@ SearchOutcome breadthFirstSearch(SearchContext& ctx);
 
 namespace corvid::planners {
 
-/// Anytime improvement: lazySearch (with `preferred`), then eagerSearch with weights 5, 3,
-/// 2, 1 (then 1 again) under the bound "cheaper than the best plan so far". `onPlan` is
+/// Anytime improvement: lazySearch on `first` (with `preferred`), then eagerSearch on
+/// `improve` with weights 5, 3, 2, 1 (then 1 again) under the bound "cheaper than the best
+/// plan so far". `onPlan` is
 /// called with each improving plan. Stops at the limit or when a search exhausts the space
 /// under the bound, which proves the last plan optimal (g-pruning is complete for cheaper
 /// plans whatever the heuristic, since heuristics only prune relaxed dead ends).
-SearchOutcome anytimeSearch(SearchContext& ctx, Heuristic& h, bool preferred,
+SearchOutcome anytimeSearch(SearchContext& ctx, Heuristic& first, Heuristic& improve,
+                            bool preferred,
                             const std::function<void(const SearchOutcome&)>& onPlan);
 
 }  // namespace corvid::planners

@@ -17,7 +17,8 @@ TEST(PlannerSpecs, CanonicalFormsFillDefaults) {
             "randomize=false)");
   EXPECT_EQ(parseSearchSpec("bfs").canonical(), "bfs");
   EXPECT_EQ(parseSearchSpec("BFS()").canonical(), "bfs");
-  EXPECT_EQ(parseSearchSpec("anytime(h=hadd)").canonical(), "anytime(h=hadd(cost=normal),preferred=true)");
+  EXPECT_EQ(parseSearchSpec("anytime(h=hadd)").canonical(),
+            "anytime(h=hadd(cost=normal),improve=ff(cost=plusone),preferred=true)");
   EXPECT_EQ(makePlanner(defaultPlannerSpec())->name(),
             "lazy-gbfs(h=ff(cost=one),preferred=true,boost=1000,preferred_first=false,"
             "randomize=false)");

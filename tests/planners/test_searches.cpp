@@ -60,7 +60,7 @@ TEST(Searches, AnytimeImprovesToTheOptimumAndReportsEachPlan) {
   // phases must end at the optimum 4 (the space is exhausted under the bound).
   auto gt = testing::chainTask();
   std::vector<double> seen;
-  auto planner = makePlanner("anytime(hadd)");
+  auto planner = makePlanner("anytime(hadd,improve=hadd)");
   PlanningInput in;
   in.task = &gt;
   in.onPlan = [&](const Plan& p) { seen.push_back(p.cost); };
