@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   python3 python3-yaml python3-matplotlib
   nodejs chromium ompl-demos
+  slurmctld slurmd slurm-client munge
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
