@@ -22,3 +22,11 @@ if(TARGET corvid)
   set_tests_properties(bench.cli PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "^0 default\\.gripper\\.prob01\\.s0 pending")
 endif()
+
+# A suite as a Slurm job array on a private single-node cluster (skipped, exit 77, when the
+# Slurm daemons are not installed or cannot start here).
+find_program(CORVID_SLURMCTLD slurmctld PATHS /usr/sbin)
+if(CORVID_SLURMCTLD)
+  add_test(NAME bench.slurm_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_cluster.sh)
+  set_tests_properties(bench.slurm_cluster PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
+endif()
