@@ -164,6 +164,41 @@ TEST(DistanceValues, MatchesFclForEveryShapePairWhenSeparated) {
     }
 }
 
+TEST(DistanceValues, CorePenetrationMatchesFclSignedDistanceForPolytopes) {
+  std::mt19937 rng(6);
+  auto shapes = testing::allShapes();
+  int compared = 0;
+  for (size_t i = 0; i < shapes.size(); ++i)
+    for (size_t j = i; j < shapes.size(); ++j) {
+      const auto ta = shapes[i].second.type, tb = shapes[j].second.type;
+      const bool polytopes = ta != ShapeType::kCylinder && tb != ShapeType::kCylinder &&
+                             ta != ShapeType::kCapsule && tb != ShapeType::kCapsule &&
+                             !(ta == ShapeType::kSphere && tb == ShapeType::kSphere);
+      if (!polytopes) continue;
+      SCOPED_TRACE(shapes[i].first + " / " + shapes[j].first);
+      double dropA, dropB;
+      auto ga = toFcl(shapes[i].second, dropA);
+      auto gb = toFcl(shapes[j].second, dropB);
+      for (int k = 0; k < 30; ++k) {
+        Pose Xa(randomVec(rng, 0.02), randomQuat(rng)), Xb(randomVec(rng, 0.02), randomQuat(rng));
+        DistanceResult r = shapeDistance(shapes[i].second, Xa, shapes[j].second, Xb);
+        if (!r.coresOverlap) continue;
+        fcl::Transform3d fa = fcl::Transform3d::Identity(), fb = fcl::Transform3d::Identity();
+        fa.translation() = Xa.pos;
+        fa.linear() = Xa.rotationMatrix();
+        fb.translation() = Xb.pos;
+        fb.linear() = Xb.rotationMatrix();
+        fcl::DistanceRequestd req(true, true, 1e-12, 1e-12, 1e-10, fcl::GST_LIBCCD);
+        fcl::DistanceResultd res;
+        fcl::distance(ga.get(), fa, gb.get(), fb, req, res);
+        // FCL runs libccd's EPA to its default tolerance (1e-6 relative); ours is refined.
+        EXPECT_NEAR(r.distance, res.min_distance - dropA - dropB, 1e-5);
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 50);
+}
+
 TEST(DistanceValues, TouchingAndPenetratingSsBoxes) {
   const Shape box = Shape::ssBox(Eigen::Vector3d(0.2, 0.2, 0.2), 0.02);
   Pose Xa, Xb = Pose::translation(0.2, 0, 0);
