@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 int run(int argc, char** argv) {
   using namespace corvid;
-  std::string first, second, scenePath, outDir, planner = "mbts";
+  std::string first, second, scenePath, outDir, planner = "mbts", parallel = "processes";
   std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
   double timeLimit = 60, boundTimeLimit = 10, phaseDuration = 0.5;
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
@@ -50,6 +50,10 @@ int run(int argc, char** argv) {
   args.option("bound-time-limit", &boundTimeLimit, "wall seconds per bound solve", 0.01, 1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("planner", &planner, "decision-tree search", {"mbts"});
+  args.option("parallel", &parallel,
+              "how bound solves run in parallel: child processes (safe with Ipopt's MUMPS, "
+              "which is not thread-safe) or threads",
+              {"processes", "threads"});
   args.option("domains-dir", &domainsDir, "where domains/physical.pddl lives (short form)");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
@@ -101,6 +105,7 @@ int run(int argc, char** argv) {
   so.solutions = solutions;
   so.seed = static_cast<std::uint64_t>(seed);
   so.threads = threads;
+  so.processes = parallel == "processes";
   so.maxDepth = maxDepth;
   so.generalise = !noGeneralise;
   so.progress = quiet ? nullptr : &std::cerr;

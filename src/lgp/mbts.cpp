@@ -9,6 +9,7 @@
 #include <set>
 #include <thread>
 
+#include "lgp/outcome_pipe.hpp"
 #include "lgp/symbolic_state.hpp"
 
 namespace corvid::lgp {
@@ -250,7 +251,9 @@ class Search {
       }
     };
     std::size_t nThreads = std::min(workers_.size(), jobs.size());
-    if (nThreads <= 1) {
+    if (opt_.processes) {
+      evaluateInChildProcesses(*workers_[0], jobs, outcomes, workers_.size());
+    } else if (nThreads <= 1) {
       work(workers_[0].get());
     } else {
       std::vector<std::thread> threads;

@@ -29,6 +29,10 @@ struct SearchOptions {
   int solutions = 12;          ///< stop after this many solutions
   std::uint64_t seed = 1;
   int threads = 0;             ///< 0 = all cores
+  /// Run each bound job in a forked child process instead of a thread. Needed when the
+  /// evaluator's solver is not thread-safe (Ipopt's MUMPS is not); the outcome travels back
+  /// through a pipe (warmStart does not, so a P3 job re-solves its own P2).
+  bool processes = false;
   int maxDepth = 6;            ///< longest skeleton considered
   int batchP1 = 8;             ///< P1 jobs per round (independent of threads: determinism)
   int batchP2 = 2;

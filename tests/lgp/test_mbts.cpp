@@ -213,6 +213,26 @@ TEST(Mbts, DeterministicAcrossThreadCounts) {
   EXPECT_EQ(runs[0].find(trace), std::string::npos) << "the seed reaches the evaluator";
 }
 
+TEST(Mbts, ChildProcessesGiveTheSameSearchAsThreads) {
+  LgpTask t = makeTask();
+  std::vector<std::string> runs;
+  for (bool processes : {false, true}) {
+    TableEvaluator ev;
+    SearchOptions o = quietOptions();
+    o.solutions = 3;
+    o.threads = 2;
+    o.processes = processes;
+    SearchResult r = solveMbts(t, ev, o);
+    std::string trace;
+    for (const auto& rec : r.records)
+      trace += std::to_string(rec.level) + rec.skeleton + (rec.feasible ? "+" : "-") +
+               std::to_string(rec.cost) + rec.status + "\n";
+    runs.push_back(trace);
+    EXPECT_EQ(r.solutions.size(), 3u);
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+}
+
 TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
   LgpTask t = makeTask();
   TableEvaluator ev;
