@@ -6,6 +6,10 @@ if(TARGET corvid_pddl)
   corvid_add_test(test_planners_ipc
     SOURCES test_ipc_sample.cpp
     LIBS corvid_planners corvid_pddl corvid_common)
+  corvid_add_test(test_plan_command
+    SOURCES test_plan_command.cpp
+    LIBS corvid_pddl corvid_common)
+  add_dependencies(test_plan_command corvid)
   if(CORVID_BUILD_BENCHMARKS)
     find_package(benchmark QUIET)
     if(benchmark_FOUND)
