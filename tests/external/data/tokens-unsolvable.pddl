@@ -1,0 +1,5 @@
+(define (problem two-uses-one-token)
+  (:domain tokens)
+  (:objects a b)
+  (:init (token))
+  (:goal (and (done a) (done b))))
