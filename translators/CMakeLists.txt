@@ -10,6 +10,8 @@ add_library(corvid_pddl ${CORVID_PDDL_SOURCES})
 target_link_libraries(corvid_pddl PUBLIC corvid_common)
 
 if(CORVID_FUZZ)
+  # Coverage instrumentation for the library under test, the fuzzer driver for the target.
+  target_compile_options(corvid_pddl PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   add_executable(fuzz_pddl_parser ${CMAKE_CURRENT_SOURCE_DIR}/pddl/fuzz_parser.cpp)
   target_compile_options(fuzz_pddl_parser PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_pddl_parser PRIVATE -fsanitize=fuzzer,address,undefined)

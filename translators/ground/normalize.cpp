@@ -66,11 +66,15 @@ class Normalizer {
         scope.push_back({v.name, idx});
         head.push_back(idx);
       }
+      auxLoc_ = r.loc;
+      auxFile_ = d_.file;
       NF body = prepare(r.body, scope, vt);
       addAxioms(predIds_.at(r.predicate), head, body, vt);
     }
     VarTable gvt;
     Scope scope;
+    auxLoc_ = p_.goal.loc;
+    auxFile_ = p_.file;
     NF goal = prepare(p_.goal, scope, gvt);
     std::vector<Conj> dn = dnf(goal, gvt);
     if (dn.empty()) {
@@ -177,10 +181,39 @@ class Normalizer {
     return out;
   }
 
-  NF expand(const NF& f, VarTable& vt) const {
+  static bool isLiteralConjunction(const NF& f) {
+    if (f.k == NF::K::kLit || f.k == NF::K::kTrue || f.k == NF::K::kFalse) return true;
+    if (f.k != NF::K::kAnd) return false;
+    for (const NF& c : f.ch)
+      if (c.k != NF::K::kLit) return false;
+    return true;
+  }
+
+  static NF negate(const NF& f) {
+    NF out = f;
+    switch (f.k) {
+      case NF::K::kTrue: out.k = NF::K::kFalse; return out;
+      case NF::K::kFalse: out.k = NF::K::kTrue; return out;
+      case NF::K::kLit: out.lit.negated = !f.lit.negated; return out;
+      case NF::K::kAnd: out.k = NF::K::kOr; break;
+      case NF::K::kOr: out.k = NF::K::kAnd; break;
+      case NF::K::kExists: out.k = NF::K::kForall; break;
+      case NF::K::kForall: out.k = NF::K::kExists; break;
+    }
+    for (NF& c : out.ch) c = negate(c);
+    return out;
+  }
+
+  /// Universal quantifiers: over a conjunction of literals they are expanded over the typed
+  /// objects (planners' heuristics see plain literals); over anything else,
+  /// forall x: phi becomes not aux(free vars) with the rule aux :- exists x: not phi, whose
+  /// positive literals then drive the grounding (expanding would multiply out disjunctions).
+  NF expand(const NF& f, VarTable& vt) {
     if (f.k == NF::K::kLit || f.k == NF::K::kTrue || f.k == NF::K::kFalse) return f;
     NF out;
     if (f.k == NF::K::kForall) {
+      NF body = simplify(expand(f.ch[0], vt), vt);
+      if (!isLiteralConjunction(body)) return forallAux(f.vars, body, vt);
       out.k = NF::K::kAnd;
       std::vector<const std::vector<int>*> domains;
       for (int v : f.vars) domains.push_back(&u_.objectsOf(vt.types[v]));
@@ -190,7 +223,7 @@ class Normalizer {
       while (true) {
         std::unordered_map<int, Arg> m;
         for (std::size_t i = 0; i < f.vars.size(); ++i) m[f.vars[i]] = objectArg((*domains[i])[pos[i]]);
-        out.ch.push_back(expand(subst(f.ch[0], m, vt), vt));
+        out.ch.push_back(subst(body, m, vt));
         std::size_t i = 0;
         while (i < pos.size() && ++pos[i] == domains[i]->size()) pos[i++] = 0;
         if (i == pos.size()) break;
@@ -201,6 +234,29 @@ class Normalizer {
     out.vars = f.vars;
     for (const NF& c : f.ch) out.ch.push_back(expand(c, vt));
     return out;
+  }
+
+  NF forallAux(const std::vector<int>& vars, const NF& body, const VarTable& vt) {
+    NF ex;
+    ex.k = NF::K::kExists;
+    ex.vars = vars;
+    ex.ch.push_back(negate(body));
+    std::vector<int> free = freeVars(ex);
+    VarTable avt;
+    std::unordered_map<int, int> m;
+    std::vector<Arg> head;
+    for (int v : free) {
+      m[v] = avt.add(vt.types[v]);
+      head.push_back(m[v]);
+    }
+    renameAll(ex, m, vt, avt);
+    NF prepared = simplify(expand(ex, avt), avt);
+    int pred = newAuxPredicate("@exists", static_cast<int>(free.size()), auxLoc_, auxFile_);
+    addAxioms(pred, head, prepared, avt);
+    NF lit;
+    lit.k = NF::K::kLit;
+    lit.lit = NLiteral{pred, std::vector<Arg>(free.begin(), free.end()), true};
+    return lit;
   }
 
   NF simplify(NF f, const VarTable& vt) const {
@@ -245,7 +301,7 @@ class Normalizer {
     return f;
   }
 
-  NF prepare(const Formula& f, Scope& scope, VarTable& vt) const {
+  NF prepare(const Formula& f, Scope& scope, VarTable& vt) {
     return simplify(expand(toNF(f, false, scope, vt), vt), vt);
   }
 
@@ -286,7 +342,11 @@ class Normalizer {
     for (NF& c : f.ch) renameAll(c, m, from, to);
   }
 
-  NLiteral makeAux(const NF& sub, const VarTable& vt) {
+  /// Replaces `sub` by an auxiliary derived atom over its free variables. `context` holds
+  /// the positive literals of the conjunctions around `sub`; they are added to the auxiliary
+  /// rules (sound because the atom is used only where the context holds) so that the rules
+  /// are grounded only for relevant bindings instead of all object tuples.
+  NLiteral makeAux(const NF& sub, const VarTable& vt, const std::vector<NLiteral>& context) {
     std::vector<int> free = freeVars(sub);
     VarTable avt;
     std::unordered_map<int, int> m;
@@ -295,14 +355,22 @@ class Normalizer {
       m[v] = avt.add(vt.types[v]);
       head.push_back(m[v]);
     }
-    NF body = sub;
+    NF body;
+    body.k = NF::K::kAnd;
+    body.ch.push_back(sub);
+    for (const NLiteral& l : context) {
+      NF c;
+      c.k = NF::K::kLit;
+      c.lit = l;
+      body.ch.push_back(std::move(c));
+    }
     renameAll(body, m, vt, avt);
     int pred = newAuxPredicate("@or", static_cast<int>(free.size()), auxLoc_, auxFile_);
     addAxioms(pred, head, body, avt);
     return NLiteral{pred, std::vector<Arg>(free.begin(), free.end()), false};
   }
 
-  std::vector<Conj> dnf(const NF& f, VarTable& vt) {
+  std::vector<Conj> dnf(const NF& f, VarTable& vt, const std::vector<NLiteral>& context = {}) {
     switch (f.k) {
       case NF::K::kTrue: return {Conj{}};
       case NF::K::kFalse: return {};
@@ -310,22 +378,26 @@ class Normalizer {
       case NF::K::kOr: {
         std::vector<Conj> out;
         for (const NF& c : f.ch) {
-          auto d = dnf(c, vt);
+          auto d = dnf(c, vt, context);
           for (auto& x : d) out.push_back(std::move(x));
         }
         return out;
       }
       case NF::K::kExists: {
-        auto d = dnf(f.ch[0], vt);
+        auto d = dnf(f.ch[0], vt, context);
         for (auto& x : d) x.vars.insert(x.vars.begin(), f.vars.begin(), f.vars.end());
         return d;
       }
       case NF::K::kAnd: {
+        std::vector<NLiteral> inner = context;
+        for (const NF& c : f.ch)
+          if (c.k == NF::K::kLit && !c.lit.negated && c.lit.predicate != kEqualityPredicate)
+            inner.push_back(c.lit);
         std::vector<Conj> result{Conj{}};
         for (const NF& c : f.ch) {
-          auto d = dnf(c, vt);
-          if (d.size() > 1 && result.size() * d.size() > kMaxDisjuncts)
-            d = {Conj{{}, {makeAux(c, vt)}}};
+          auto d = dnf(c, vt, inner);
+          if (d.size() > 1 && result.size() > 1 && result.size() * d.size() > kMaxDisjuncts)
+            d = {Conj{{}, {makeAux(c, vt, inner)}}};
           std::vector<Conj> next;
           for (const Conj& a : result)
             for (const Conj& b : d) {
