@@ -56,6 +56,50 @@ IpoptAdapter::IpoptAdapter(const Problem& problem, const Eigen::VectorXd& x0,
         }
       }
     }
+    if (options.constraintCurvature) {
+      const auto& terms = problem.terms();
+      for (size_t t = 0; t < terms.size(); ++t) {
+        const BoundTerm& bt = terms[t];
+        if (bt.kind == TermKind::kCost || !bt.term->hasCurvature()) continue;
+        CurvatureTerm ct;
+        ct.term = static_cast<int>(t);
+        ct.rowStart = problem.termRow(static_cast<int>(t)) + (bt.kind == TermKind::kInequality ? mEq_ : 0);
+        std::vector<int> cols;
+        auto pat = bt.term->pattern();
+        const auto& vars = bt.term->variables();
+        if (pat.empty())
+          for (size_t c = 0; c < vars.size(); ++c) cols.push_back(static_cast<int>(c));
+        for (auto [r, c] : pat) cols.push_back(c);
+        std::sort(cols.begin(), cols.end());
+        cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+        for (size_t a = 0; a < cols.size(); ++a) {
+          for (size_t b = 0; b <= a; ++b) {
+            int la = cols[a], lb = cols[b];
+            int ca = vars[la], cb = vars[lb];
+            if (ca < cb) {
+              std::swap(ca, cb);
+              std::swap(la, lb);
+            }
+            const long long key = static_cast<long long>(ca) * n_ + cb;
+            auto it = index.find(key);
+            int k;
+            if (it == index.end()) {
+              k = static_cast<int>(hessRow_.size());
+              index.emplace(key, k);
+              hessRow_.push_back(ca);
+              hessCol_.push_back(cb);
+            } else {
+              k = it->second;
+            }
+            ct.localA.push_back(la);
+            ct.localB.push_back(lb);
+            ct.index.push_back(k);
+          }
+        }
+        curvatureScratch_.emplace_back(vars.size(), vars.size());
+        curvature_.push_back(std::move(ct));
+      }
+    }
   }
 }
 
@@ -163,7 +207,7 @@ bool IpoptAdapter::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
 }
 
 bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number objFactor,
-                          Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index nele,
+                          Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index nele,
                           Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   if (values == nullptr) {
     for (Ipopt::Index i = 0; i < nele; ++i) {
@@ -177,6 +221,23 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Num
   const Eigen::VectorXd& J = eval_.cost.jacobian;
   for (const HessPair& p : hessPairs_) {
     values[p.index] += 2.0 * objFactor * J[p.entryA] * J[p.entryB];
+  }
+  if (lambda == nullptr) return true;
+  for (size_t i = 0; i < curvature_.size(); ++i) {
+    const CurvatureTerm& ct = curvature_[i];
+    const BoundTerm& bt = problem_.terms()[ct.term];
+    const int dim = bt.term->dimension();
+    Eigen::VectorXd w(dim);
+    for (int r = 0; r < dim; ++r) w[r] = bt.scale * lambda[ct.rowStart + r];
+    if (w.isZero(0.0)) continue;
+    Eigen::MatrixXd& H = curvatureScratch_[i];
+    H.setZero();
+    try {
+      bt.term->addCurvature(cachedX_, w, H);
+    } catch (const std::exception&) {
+      return false;
+    }
+    for (size_t k = 0; k < ct.index.size(); ++k) values[ct.index[k]] += H(ct.localA[k], ct.localB[k]);
   }
   return true;
 }
@@ -194,12 +255,28 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const 
   finalMult_.constraints = Eigen::Map<const Eigen::VectorXd>(lambda, m);
 }
 
-bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
-                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
+bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
+                                         Ipopt::Number f, Ipopt::Number infPr, Ipopt::Number,
+                                         Ipopt::Number,
                                          Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                          Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  if (options_.stallIterations > 0 && mode == Ipopt::RegularMode) {
+    if (infPr <= options_.constraintTolerance) {
+      objectiveHistory_.push_back(f);
+      const int n = static_cast<int>(objectiveHistory_.size());
+      if (n > options_.stallIterations) {
+        const double before = objectiveHistory_[n - 1 - options_.stallIterations];
+        if (before - f <= options_.stallRelativeDecrease * std::max(1.0, std::abs(before))) {
+          stalled_ = true;
+          return false;
+        }
+      }
+    } else {
+      objectiveHistory_.clear();
+    }
+  }
   if (options_.timeLimit > 0) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

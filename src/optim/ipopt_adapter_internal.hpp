@@ -50,6 +50,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   int hessianNonzeros() const { return static_cast<int>(hessRow_.size()); }
   int jacobianNonzeros() const { return static_cast<int>(jacRow_.size()); }
   bool timedOut() const { return timedOut_; }
+  bool stalled() const { return stalled_; }
   int iterations() const { return iterations_; }
   bool hasFinal() const { return hasFinal_; }
   const Eigen::VectorXd& finalX() const { return finalX_; }
@@ -61,6 +62,14 @@ class IpoptAdapter : public Ipopt::TNLP {
   struct HessPair {
     int entryA, entryB, index;
   };
+
+  struct CurvatureTerm {
+    int term;      // index into problem.terms()
+    int rowStart;  // first Ipopt constraint row of the term
+    std::vector<int> localA, localB, index;  // lower-triangle pairs of its columns
+  };
+  std::vector<CurvatureTerm> curvature_;
+  std::vector<Eigen::MatrixXd> curvatureScratch_;
 
   const Problem& problem_;
   Eigen::VectorXd x0_;
@@ -76,6 +85,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   Evaluation eval_;
   std::chrono::steady_clock::time_point start_;
   bool timedOut_ = false;
+  bool stalled_ = false;
+  std::vector<double> objectiveHistory_;  // objective of consecutive feasible iterations
   int iterations_ = 0;
   bool hasFinal_ = false;
   Eigen::VectorXd finalX_;

@@ -47,6 +47,19 @@ class Term {
   /// Entries outside pattern() must be zero.
   virtual void evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> value,
                         Eigen::Ref<Eigen::MatrixXd> jacobian) const = 0;
+
+  /// Whether addCurvature() contributes (constraint terms only; costs use Gauss-Newton).
+  virtual bool hasCurvature() const { return false; }
+  /// Adds sum_r weights[r] * (an approximation of) the Hessian of value row r to H
+  /// (variables().size() square, symmetric, zero outside the pattern's columns). The Ipopt
+  /// adapter calls it with the constraint multipliers when SolverOptions::constraintCurvature
+  /// is set: the curvature the Gauss-Newton Hessian otherwise ignores.
+  virtual void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                            Eigen::Ref<Eigen::MatrixXd> H) const {
+    (void)x;
+    (void)weights;
+    (void)H;
+  }
 };
 
 /// One term in the program: what it computes, how it enters, its scale (multiplies both

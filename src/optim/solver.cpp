@@ -21,6 +21,8 @@ std::string SolverOptions::validate() const {
   if (printLevel < 0 || printLevel > 12) out << "printLevel must be in 0..12. ";
   if (linearSolver.empty()) out << "linearSolver must be named. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
+  if (stallIterations < 0) out << "stallIterations must be >= 0. ";
+  if (!(stallRelativeDecrease >= 0)) out << "stallRelativeDecrease must be >= 0. ";
   std::string s = out.str();
   if (!s.empty()) s.pop_back();
   return s;
@@ -140,9 +142,11 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   o.SetNumericValue("tol", options.tolerance);
   o.SetNumericValue("constr_viol_tol", options.constraintTolerance);
   o.SetNumericValue("acceptable_tol", options.acceptableTolerance);
+  o.SetNumericValue("acceptable_constr_viol_tol", 10 * options.constraintTolerance);
   o.SetIntegerValue("acceptable_iter", options.acceptableIterations);
   o.SetStringValue("nlp_scaling_method", options.gradientScaling ? "gradient-based" : "none");
   o.SetNumericValue("mu_init", options.muInit);
+  o.SetStringValue("mu_strategy", options.adaptiveMu ? "adaptive" : "monotone");
   o.SetStringValue("linear_solver", options.linearSolver);
   o.SetStringValue("hessian_approximation",
                    options.hessian == HessianMode::kGaussNewton ? "exact" : "limited-memory");
@@ -156,6 +160,10 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.status = mapStatus(status, nlp->timedOut());
   result.message = statusMessage(status);
+  if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {
+    result.status = SolverStatus::kConverged;
+    result.message = "feasible, objective stalled";
+  }
   result.iterations = nlp->iterations();
   if (nlp->hasFinal()) {
     result.x = nlp->finalX();

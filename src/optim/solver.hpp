@@ -18,6 +18,9 @@ enum class HessianMode {
 
 struct SolverOptions {
   HessianMode hessian = HessianMode::kGaussNewton;
+  /// With kGaussNewton: add the curvature that constraint terms offer (Term::addCurvature),
+  /// weighted by their multipliers.
+  bool constraintCurvature = true;
   int maxIterations = 300;
   /// Wall-clock limit in seconds (checked every iteration; Ipopt's max_cpu_time is set to
   /// the same value). <= 0 means none.
@@ -28,6 +31,12 @@ struct SolverOptions {
   int acceptableIterations = 10;      ///< Ipopt acceptable_iter
   bool gradientScaling = true;        ///< Ipopt nlp_scaling_method gradient-based (else none)
   double muInit = 0.1;                ///< initial barrier parameter
+  bool adaptiveMu = false;            ///< Ipopt mu_strategy adaptive (else monotone)
+  /// Stop early, reporting convergence, once the constraint violation (Ipopt's inf_pr, max
+  /// norm) stayed below constraintTolerance for stallIterations iterations while the
+  /// objective fell by less than stallRelativeDecrease (relative) over them. 0 disables.
+  int stallIterations = 0;
+  double stallRelativeDecrease = 1e-3;
   bool warmStart = false;  ///< use the multipliers passed to solve() (warm_start_init_point)
   int printLevel = 0;      ///< Ipopt print_level; 0 keeps Ipopt silent
   std::string linearSolver = "mumps";

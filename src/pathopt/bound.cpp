@@ -1,0 +1,169 @@
+#include "pathopt/bound.hpp"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "pathopt/path_problem.hpp"
+
+namespace corvid::pathopt {
+
+const char* boundStatusName(BoundStatus s) {
+  switch (s) {
+    case BoundStatus::kConverged: return "converged";
+    case BoundStatus::kInfeasible: return "infeasible";
+    case BoundStatus::kIterationLimit: return "iteration-limit";
+    case BoundStatus::kTimeLimit: return "time-limit";
+    case BoundStatus::kNumericalFailure: return "numerical-failure";
+    case BoundStatus::kInvalid: return "invalid";
+  }
+  return "?";
+}
+
+std::string BoundResult::briefReport() const {
+  std::ostringstream out;
+  out << "P" << static_cast<int>(level) << " " << (feasible ? "feasible" : "infeasible") << " ("
+      << boundStatusName(status) << "): cost " << cost << ", violation eq " << equalityViolation
+      << " ineq " << inequalityViolation << ", " << iterations << " iterations, " << seconds
+      << " s";
+  if (!message.empty()) out << " [" << message << "]";
+  return out.str();
+}
+
+namespace {
+
+/// What a P2 result keeps so that a P3 solve can start from it.
+struct CoarseSolution {
+  Eigen::VectorXd x;
+};
+
+BoundStatus fromSolver(optim::SolverStatus s) {
+  switch (s) {
+    case optim::SolverStatus::kConverged: return BoundStatus::kConverged;
+    case optim::SolverStatus::kInfeasible: return BoundStatus::kInfeasible;
+    case optim::SolverStatus::kIterationLimit: return BoundStatus::kIterationLimit;
+    case optim::SolverStatus::kTimeLimit: return BoundStatus::kTimeLimit;
+    case optim::SolverStatus::kNumericalFailure: return BoundStatus::kNumericalFailure;
+    case optim::SolverStatus::kInvalidProblem: return BoundStatus::kInvalid;
+  }
+  return BoundStatus::kInvalid;
+}
+
+BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const PathOptions& o,
+                       double timeLimit) {
+  BoundResult r;
+  r.level = pp.level();
+  optim::SolverOptions so = o.solver;
+  so.timeLimit = timeLimit;
+  const optim::SolverResult sr = optim::solve(pp.problem(), x0, so);
+  r.status = fromSolver(sr.status);
+  r.message = sr.message;
+  r.iterations = sr.iterations;
+  r.cost = sr.cost;
+  r.equalityViolation = sr.violation.equalitySum;
+  r.inequalityViolation = sr.violation.inequalitySum + pp.constantViolation();
+  r.feasible = r.status != BoundStatus::kInvalid &&
+               r.equalityViolation + r.inequalityViolation < o.feasibilityTolerance;
+  r.switchSlices = pp.switchSlices();
+  r.dt = pp.dt();
+  r.slices = pp.sliceStates(sr.x);
+
+  optim::Evaluation e;
+  pp.problem().evaluate(sr.x, e);
+  std::map<std::string, TermTotals> totals;
+  const auto& terms = pp.problem().terms();
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const int dim = terms[i].term->dimension();
+    const int row = pp.problem().termRow(static_cast<int>(i));
+    TermTotals& tt = totals[pp.termGroup(static_cast<int>(i))];
+    for (int k = 0; k < dim; ++k) {
+      switch (terms[i].kind) {
+        case optim::TermKind::kCost: tt.cost += e.cost.value[row + k] * e.cost.value[row + k]; break;
+        case optim::TermKind::kEquality: tt.equality += std::abs(e.equality.value[row + k]); break;
+        case optim::TermKind::kInequality:
+          tt.inequality += std::max(0.0, e.inequality.value[row + k]);
+          break;
+      }
+    }
+  }
+  r.terms.assign(totals.begin(), totals.end());
+  auto keep = std::make_shared<CoarseSolution>();
+  keep->x = sr.x;
+  r.internal = keep;
+  return r;
+}
+
+/// Builds and solves one level; on an infeasible end, retries with the other Hessian.
+BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
+                       const PathOptions& options, const PathProblem* coarse,
+                       const Eigen::VectorXd* coarseX, double timeLimit) {
+  const auto start = std::chrono::steady_clock::now();
+  PathProblem pp(scene, skeleton, level, options, coarse, coarseX);
+  BoundResult r = solveBuilt(pp, pp.initialGuess(), options, timeLimit);
+  const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double left = timeLimit > 0 ? timeLimit - used : 0;
+  if (r.feasible || !options.curvatureFallback || (timeLimit > 0 && left < 0.05 * timeLimit))
+    return r;
+  PathOptions other = options;
+  other.numericCurvature = !options.numericCurvature;
+  PathProblem retry(scene, skeleton, level, other, coarse, coarseX);
+  BoundResult r2 = solveBuilt(retry, retry.initialGuess(), other, timeLimit > 0 ? left : 0);
+  r2.iterations += r.iterations;
+  const double v1 = r.equalityViolation + r.inequalityViolation;
+  const double v2 = r2.equalityViolation + r2.inequalityViolation;
+  if (r2.feasible || v2 < v1) {
+    r2.message += " (after a retry with numericCurvature " + std::string(other.numericCurvature ? "on" : "off") + ")";
+    return r2;
+  }
+  r.iterations = r2.iterations;
+  return r;
+}
+
+}  // namespace
+
+BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
+                       const PathOptions& options, const BoundResult* initialisation) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  BoundResult r;
+  r.level = level;
+  if (skeleton.steps.empty()) {
+    r.status = BoundStatus::kConverged;
+    r.feasible = true;
+    r.message = "empty skeleton";
+    return r;
+  }
+  try {
+    if (level != BoundLevel::kPath) {
+      r = solveLevel(scene, skeleton, level, options, nullptr, nullptr, options.timeLimit);
+    } else {
+      PathProblem coarse(scene, skeleton, BoundLevel::kSequence, options);
+      Eigen::VectorXd xc;
+      int coarseIterations = 0;
+      if (initialisation && initialisation->level == BoundLevel::kSequence &&
+          initialisation->internal) {
+        xc = static_cast<const CoarseSolution*>(initialisation->internal.get())->x;
+      }
+      if (xc.size() != coarse.problem().numVariables()) {
+        const BoundResult rc = solveLevel(scene, skeleton, BoundLevel::kSequence, options, nullptr,
+                                          nullptr, options.timeLimit);
+        xc = static_cast<const CoarseSolution*>(rc.internal.get())->x;
+        coarseIterations = rc.iterations;
+      }
+      const double left = options.timeLimit > 0 ? std::max(1e-3, options.timeLimit - elapsed()) : 0;
+      r = solveLevel(scene, skeleton, BoundLevel::kPath, options, &coarse, &xc, left);
+      r.iterations += coarseIterations;
+    }
+  } catch (const std::invalid_argument& ex) {
+    r = BoundResult();
+    r.level = level;
+    r.status = BoundStatus::kInvalid;
+    r.message = ex.what();
+  }
+  r.seconds = elapsed();
+  return r;
+}
+
+}  // namespace corvid::pathopt

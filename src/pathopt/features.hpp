@@ -1,0 +1,245 @@
+#pragma once
+/// @file
+/// Internal: the features of the path problem. Conventions: window slices are listed oldest
+/// first; finite differences are backward (the acceleration "at" slice t uses t-2, t-1, t);
+/// positions are world positions of frame origins; rotations are world quaternions and a
+/// rotation difference is vec(qa^* qb) (half the rotation vector for small angles).
+
+#include <Eigen/Core>
+
+#include "pathopt/path_term.hpp"
+
+namespace corvid::pathopt::internal {
+
+/// sqrt(w dt) * (q(t) - 2 q(t-1) + q(t-2)) / dt^2 over the robot joints (cost).
+class ControlAcceleration : public PathTerm {
+ public:
+  ControlAcceleration(PathContext& ctx, int t, double weight);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  double scale_, dt_;
+};
+
+/// sqrt(12 w / T^3) * (q(t) - q(t-1)) over the robot joints, T the time between the slices:
+/// the least integral of w |qdd|^2 over a rest-to-rest move (cost, P1/P2).
+class ControlGap : public PathTerm {
+ public:
+  ControlGap(PathContext& ctx, int t, double weight);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  double scale_;
+};
+
+/// sqrt(w T) * (q(t) - q0) over the robot joints (cost).
+class Homing : public PathTerm {
+ public:
+  Homing(PathContext& ctx, int t, double weight, double duration);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  double scale_;
+};
+
+/// sqrt(w) * (x_i - x_i^init) for a list of decision variables (cost).
+class Regularisation : public PathTerm {
+ public:
+  Regularisation(PathContext& ctx, std::vector<int> vars, Eigen::VectorXd init, double weight);
+  /// Diagonal: row i reads variable i only.
+  std::vector<std::pair<int, int>> pattern() const override;
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  Eigen::VectorXd init_;
+  double scale_;
+};
+
+/// q entries `entries` of the joint (frame, generation) equal at t-1 and t (a static joint's
+/// zero velocity; the joint must exist in both slices).
+class JointHold : public PathTerm {
+ public:
+  JointHold(PathContext& ctx, int t, int frame, std::vector<int> entries);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  std::vector<int> qa_, qb_;
+};
+
+/// |u|^2 - 1 for the quaternion entries of the free joint of `frame` at t.
+class QuaternionNorm : public PathTerm {
+ public:
+  QuaternionNorm(PathContext& ctx, int t, int frame);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int q0_;
+};
+
+/// The pose of `child` relative to `parent` is the same at t-1 and t (6 rows: relative
+/// position difference, relative rotation difference): a new static joint starts with zero
+/// velocity.
+class RelativePoseHold : public PathTerm {
+ public:
+  RelativePoseHold(PathContext& ctx, int t, int child, int parent);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int child_, parent_;
+};
+
+/// World position of `frame` equal at t-1 and t (3 rows; P1/P2 across a switch).
+class PositionHold : public PathTerm {
+ public:
+  PositionHold(PathContext& ctx, int t, int frame);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+};
+
+/// World rotation of `frame` equal at t-1 and t (3 rows; no spin in flight).
+class RotationHold : public PathTerm {
+ public:
+  RotationHold(PathContext& ctx, int t, int frame);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+};
+
+/// Velocity change of `frame` across slice t minus `acceleration * dt` (3 rows, m/s):
+/// (p(t) - 2 p(t-1) + p(t-2)) / dt - a dt. a = 0: the switch rule; a = g: free flight.
+class WorldAcceleration : public PathTerm {
+ public:
+  WorldAcceleration(PathContext& ctx, int t, int frame, const Eigen::Vector3d& acceleration);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+  double dt_;
+  Eigen::Vector3d target_;
+};
+
+/// Velocity change of `frame` across slice t in the plane of `support` (2 rows, m/s):
+/// frictionless constant-velocity sliding.
+class PlanarAcceleration : public PathTerm {
+ public:
+  PlanarAcceleration(PathContext& ctx, int t, int frame, int support);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_, support_;
+  double dt_;
+};
+
+/// Second difference of one q entry of `frame`'s joint over t-2..t, divided by dt (rad/s).
+class JointAcceleration : public PathTerm {
+ public:
+  JointAcceleration(PathContext& ctx, int t, int frame, int entry);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int q_[3];
+  double dt_;
+};
+
+/// sign * (signed distance(a, b) - offset) at t (1 row). touch: sign 1, offset 0, equality;
+/// collision avoidance: sign -1, offset = margin, inequality (margin - d <= 0).
+class Distance : public PathTerm {
+ public:
+  Distance(PathContext& ctx, int t, int a, int b, double sign, double offset, std::string group);
+  bool hasCurvature() const override { return true; }
+  /// The curvature of |core_a - core_b| across the witness points, (I - n n^T) / rho, mapped
+  /// by their Jacobians (second derivatives of the kinematics ignored, as in Gauss-Newton).
+  void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                    Eigen::Ref<Eigen::MatrixXd> H) const override;
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int a_, b_;
+  double sign_, offset_;
+};
+
+/// The point of frame `point` inside the box of `object` with margins (6 rows <= 0).
+class Inside : public PathTerm {
+ public:
+  Inside(PathContext& ctx, int t, int point, int object, double margin);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int point_, object_;
+  Eigen::Vector3d half_;
+};
+
+/// The centre of `object` inside the top of `support` in its x-y extents (4 rows <= 0).
+class Above : public PathTerm {
+ public:
+  Above(PathContext& ctx, int t, int object, int support, double margin);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int object_, support_;
+  Eigen::Vector2d half_;
+};
+
+/// Moore-Wilhelms impulse exchange at slice t between striker X and struck Y (seed eqs. 3,
+/// 6). R = m_Y dv_Y; R + lambda c = 0 with c the contact normal (from Y to X) and lambda >= 0
+/// an extra variable; m_X dv_X + R = 0 when the striker is dynamic. With Y sliding on a
+/// support, both are projected onto the support's plane. dv = velocity change across t.
+class Impulse : public PathTerm {
+ public:
+  Impulse(PathContext& ctx, int t, int striker, int struck, int lambdaVar, double massX,
+          double massY, bool momentum, int slideSupport);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int x_, y_, support_;
+  double mx_, my_, dt_;
+  bool momentum_;
+};
+
+/// Straight-line push of Y by X at t: the contact normal (from Y to X) has no component
+/// along Y's y axis (equality) and points against Y's x axis, the push direction
+/// (inequality c . x_Y <= 0). `inequality` selects which of the two rows this term holds.
+class PushNormal : public PathTerm {
+ public:
+  PushNormal(PathContext& ctx, int t, int pusher, int object, bool inequality);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int x_, y_;
+  bool inequality_;
+};
+
+/// Motion of Y from t-1 to t along its x axis only: lateral displacement (equality) or
+/// backward displacement (inequality -dp . x_Y <= 0).
+class PushLine : public PathTerm {
+ public:
+  PushLine(PathContext& ctx, int t, int object, bool inequality);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int y_;
+  bool inequality_;
+};
+
+}  // namespace corvid::pathopt::internal

@@ -1,0 +1,252 @@
+// Contact features: distances (touch, collision), inside, above, impulse exchange, push.
+#include <algorithm>
+#include <cmath>
+
+#include "collision/signed_distance.hpp"
+#include "pathopt/features.hpp"
+
+namespace corvid::pathopt::internal {
+
+namespace {
+
+std::string pairName(const PathContext& ctx, int t, int a, int b, const char* what) {
+  const auto& s = ctx.config(t);
+  return std::string(what) + ":" + s.frame(a).name + "," + s.frame(b).name + "@" +
+         std::to_string(t);
+}
+
+/// d(contact normal)/dq (3 x n) at the state, by central differences of the distance query
+/// over the 6 + 6 rigid-motion coordinates of the two frames, chained with their Jacobians.
+/// The geometry module gives the exact distance Jacobian but not the normal's; the normal
+/// is smooth for sphere-swept shapes, so a small step is accurate to ~1e-9.
+Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b) {
+  const auto& scene = s.scene();
+  const geometry::Shape& sa = scene.frame(a).shape;
+  const geometry::Shape& sb = scene.frame(b).shape;
+  const geometry::Pose Xa = s.pose(a), Xb = s.pose(b);
+  const double h = 1e-7;
+  Eigen::Matrix<double, 3, 12> D;
+  for (int i = 0; i < 12; ++i) {
+    geometry::Pose pa[2] = {Xa, Xa}, pb[2] = {Xb, Xb};
+    const int axis = i % 3;
+    for (int sgn = 0; sgn < 2; ++sgn) {
+      const double d = sgn == 0 ? h : -h;
+      geometry::Pose& P = i < 6 ? pa[sgn] : pb[sgn];
+      if ((i % 6) < 3) {
+        P.pos[axis] += d;
+      } else {
+        P.rot = Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d::Unit(axis))) * P.rot;
+        P.rot.normalize();
+      }
+    }
+    const Eigen::Vector3d np = collision::shapeDistance(sa, pa[0], sb, pb[0]).normal;
+    const Eigen::Vector3d nm = collision::shapeDistance(sa, pa[1], sb, pb[1]).normal;
+    D.col(i) = (np - nm) / (2 * h);
+  }
+  Eigen::MatrixXd Jpa, Jwa, Jpb, Jwb;
+  s.jacobianPosition(a, Eigen::Vector3d::Zero(), Jpa);
+  s.jacobianAngular(a, Jwa);
+  s.jacobianPosition(b, Eigen::Vector3d::Zero(), Jpb);
+  s.jacobianAngular(b, Jwb);
+  return D.block<3, 3>(0, 0) * Jpa + D.block<3, 3>(0, 3) * Jwa + D.block<3, 3>(0, 6) * Jpb +
+         D.block<3, 3>(0, 9) * Jwb;
+}
+
+}  // namespace
+
+Distance::Distance(PathContext& ctx, int t, int a, int b, double sign, double offset,
+                   std::string group)
+    : PathTerm(pairName(ctx, t, a, b, group.c_str()), group, ctx, {t}, 1), a_(a), b_(b),
+      sign_(sign), offset_(offset) {
+  declareFrame(0, a);
+  declareFrame(0, b);
+}
+
+void Distance::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                       Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s = st(0, x);
+  const collision::DistanceResult r = collision::frameDistance(s, a_, b_);
+  v[0] = sign_ * (r.distance - offset_);
+  Eigen::MatrixXd Jd;
+  collision::distanceJacobian(s, a_, b_, r, Jd);
+  addBlock(J, 0, 0, sign_ * Jd);
+}
+
+void Distance::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                            Eigen::Ref<Eigen::MatrixXd> H) const {
+  // Only the convex part: a negative multiple would make the Hessian indefinite and cost
+  // Ipopt inertia corrections (collision avoidance is concave in the witness points).
+  const double w = weights[0] * sign_;
+  if (colOffset(0) < 0 || w <= 0) return;
+  const auto& s = st(0, x);
+  const collision::DistanceResult r = collision::frameDistance(s, a_, b_);
+  const double ra = s.scene().frame(a_).shape.radius, rb = s.scene().frame(b_).shape.radius;
+  const double rho = r.distance + ra + rb;
+  if (rho < 1e-6) return;
+  const Eigen::Vector3d ca = r.pointA + ra * r.normal, cb = r.pointB - rb * r.normal;
+  Eigen::MatrixXd Ja, Jb;
+  s.jacobianWorldPoint(a_, ca, Ja);
+  s.jacobianWorldPoint(b_, cb, Jb);
+  const Eigen::MatrixXd Jd = Ja - Jb;
+  const Eigen::Matrix3d P = (Eigen::Matrix3d::Identity() - r.normal * r.normal.transpose()) / rho;
+  const int n = static_cast<int>(Jd.cols());
+  H.block(colOffset(0), colOffset(0), n, n) += w * (Jd.transpose() * P * Jd);
+}
+
+Inside::Inside(PathContext& ctx, int t, int point, int object, double margin)
+    : PathTerm(pairName(ctx, t, point, object, "inside"), "inside", ctx, {t}, 6), point_(point),
+      object_(object) {
+  const Eigen::Vector3d h = 0.5 * ctx.config(t).frame(object).shape.size;
+  for (int i = 0; i < 3; ++i) half_[i] = h[i] - std::min(margin, 0.5 * h[i]);
+  declareFrame(0, point);
+  declareFrame(0, object);
+}
+
+void Inside::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                     Eigen::Ref<Eigen::MatrixXd> J) const {
+  Eigen::MatrixXd Jr;
+  const Eigen::Vector3d r = st(0, x).relativePosition(object_, point_, &Jr);
+  for (int i = 0; i < 3; ++i) {
+    v[2 * i] = r[i] - half_[i];
+    v[2 * i + 1] = -r[i] - half_[i];
+    addBlock(J, 2 * i, 0, Jr.row(i));
+    addBlock(J, 2 * i + 1, 0, -Jr.row(i));
+  }
+}
+
+Above::Above(PathContext& ctx, int t, int object, int support, double margin)
+    : PathTerm(pairName(ctx, t, object, support, "above"), "above", ctx, {t}, 4),
+      object_(object), support_(support) {
+  const Eigen::Vector3d h = 0.5 * ctx.config(t).frame(support).shape.size;
+  for (int i = 0; i < 2; ++i) half_[i] = h[i] - std::min(margin, 0.5 * h[i]);
+  declareFrame(0, object);
+  declareFrame(0, support);
+}
+
+void Above::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                    Eigen::Ref<Eigen::MatrixXd> J) const {
+  Eigen::MatrixXd Jr;
+  const Eigen::Vector3d r = st(0, x).relativePosition(support_, object_, &Jr);
+  for (int i = 0; i < 2; ++i) {
+    v[2 * i] = r[i] - half_[i];
+    v[2 * i + 1] = -r[i] - half_[i];
+    addBlock(J, 2 * i, 0, Jr.row(i));
+    addBlock(J, 2 * i + 1, 0, -Jr.row(i));
+  }
+}
+
+Impulse::Impulse(PathContext& ctx, int t, int striker, int struck, int lambdaVar, double massX,
+                 double massY, bool momentum, int slideSupport)
+    : PathTerm(pairName(ctx, t, striker, struck, "impulse"), "impulse", ctx, {t - 2, t - 1, t},
+               (slideSupport >= 0 ? 2 : 3) * (momentum ? 2 : 1), {lambdaVar}),
+      x_(striker), y_(struck), support_(slideSupport), mx_(massX), my_(massY),
+      dt_(ctx.layout().dt), momentum_(momentum) {
+  for (int k = 0; k < 3; ++k) {
+    declareFrame(k, struck);
+    if (momentum) declareFrame(k, striker);
+  }
+  declareFrame(2, striker);
+  if (slideSupport >= 0) declareFrame(2, slideSupport);
+  declareExtra(0);
+}
+
+void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                      Eigen::Ref<Eigen::MatrixXd> J) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  Eigen::Vector3d dvx = Eigen::Vector3d::Zero(), dvy = Eigen::Vector3d::Zero();
+  std::vector<Eigen::MatrixXd> Jy(3), Jx(3);
+  for (int k = 0; k < 3; ++k) {
+    const auto& s = st(k, x);
+    dvy += c[k] * s.position(y_);
+    s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
+    if (momentum_) {
+      dvx += c[k] * s.position(x_);
+      s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx[k]);
+    }
+  }
+  const auto& s2 = st(2, x);
+  const collision::DistanceResult r = collision::frameDistance(s2, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(s2, x_, y_);
+  const double lambda = x[variables()[extraCol(0)]];
+  const Eigen::Vector3d R = my_ * dvy;
+  const Eigen::Vector3d dir = R + lambda * r.normal;
+
+  // Rows: P (R + lambda c) [and P (m_x dv_x + R)], P = identity or the support's plane axes.
+  Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+  int rows = 3;
+  std::vector<Eigen::MatrixXd> JP;  // d(P row i)/dq at slice t
+  if (support_ >= 0) {
+    rows = 2;
+    P.row(0) = s2.rotation(support_).col(0).transpose();
+    P.row(1) = s2.rotation(support_).col(1).transpose();
+    JP.resize(2);
+    s2.jacobianVector(support_, Eigen::Vector3d::UnitX(), JP[0]);
+    s2.jacobianVector(support_, Eigen::Vector3d::UnitY(), JP[1]);
+  }
+  const Eigen::Vector3d mom = mx_ * dvx + R;
+  for (int i = 0; i < rows; ++i) {
+    v[i] = P.row(i).dot(dir);
+    if (momentum_) v[rows + i] = P.row(i).dot(mom);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::MatrixXd dR = my_ * c[k] * Jy[k];
+    addBlock(J, 0, k, P.topRows(rows) * dR);
+    if (momentum_) addBlock(J, rows, k, P.topRows(rows) * (dR + mx_ * c[k] * Jx[k]));
+  }
+  addBlock(J, 0, 2, lambda * P.topRows(rows) * Jn);
+  for (int i = 0; i < rows; ++i) J(i, extraCol(0)) += P.row(i).dot(r.normal);
+  if (support_ >= 0) {
+    for (int i = 0; i < 2; ++i) {
+      addBlock(J, i, 2, dir.transpose() * JP[i]);
+      if (momentum_) addBlock(J, rows + i, 2, mom.transpose() * JP[i]);
+    }
+  }
+}
+
+PushNormal::PushNormal(PathContext& ctx, int t, int pusher, int object, bool inequality)
+    : PathTerm(pairName(ctx, t, pusher, object, inequality ? "pushSide" : "pushAlign"), "push",
+               ctx, {t}, 1),
+      x_(pusher), y_(object), inequality_(inequality) {
+  declareFrame(0, pusher);
+  declareFrame(0, object);
+}
+
+void PushNormal::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                         Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s = st(0, x);
+  const collision::DistanceResult r = collision::frameDistance(s, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(s, x_, y_);
+  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis = s.rotation(y_) * axisLocal;
+  Eigen::MatrixXd Ja;
+  s.jacobianVector(y_, axisLocal, Ja);
+  v[0] = r.normal.dot(axis);
+  addBlock(J, 0, 0, axis.transpose() * Jn + r.normal.transpose() * Ja);
+}
+
+PushLine::PushLine(PathContext& ctx, int t, int object, bool inequality)
+    : PathTerm(pairName(ctx, t, object, object, inequality ? "pushForward" : "pushLine"), "push",
+               ctx, {t - 1, t}, 1),
+      y_(object), inequality_(inequality) {
+  declareFrame(0, object);
+  declareFrame(1, object);
+}
+
+void PushLine::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                       Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const Eigen::Vector3d dp = s1.position(y_) - s0.position(y_);
+  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const double sg = inequality_ ? -1.0 : 1.0;
+  const Eigen::Vector3d axis = s1.rotation(y_) * axisLocal;
+  v[0] = sg * dp.dot(axis);
+  Eigen::MatrixXd J0, J1, Ja;
+  s0.jacobianPosition(y_, Eigen::Vector3d::Zero(), J0);
+  s1.jacobianPosition(y_, Eigen::Vector3d::Zero(), J1);
+  s1.jacobianVector(y_, axisLocal, Ja);
+  addBlock(J, 0, 0, -sg * axis.transpose() * J0);
+  addBlock(J, 0, 1, sg * (axis.transpose() * J1 + dp.transpose() * Ja));
+}
+
+}  // namespace corvid::pathopt::internal

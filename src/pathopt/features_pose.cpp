@@ -1,0 +1,167 @@
+// World-pose features: holds across switches, flight, sliding.
+#include <stdexcept>
+
+#include "pathopt/features.hpp"
+#include "pathopt/rotation_math.hpp"
+
+namespace corvid::pathopt::internal {
+
+namespace {
+std::string at(const PathContext& ctx, int t, int frame, const char* what) {
+  return std::string(what) + ":" + ctx.config(t).frame(frame).name + "@" + std::to_string(t);
+}
+}  // namespace
+
+RelativePoseHold::RelativePoseHold(PathContext& ctx, int t, int child, int parent)
+    : PathTerm(at(ctx, t, child, "relHold"), "static", ctx, {t - 1, t}, 6),
+      child_(child), parent_(parent) {
+  for (int k = 0; k < 2; ++k) {
+    declareFrame(k, child);
+    declareFrame(k, parent);
+  }
+}
+
+void RelativePoseHold::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                               Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  Eigen::MatrixXd J0, J1;
+  const Eigen::Vector3d r0 = s0.relativePosition(parent_, child_, &J0);
+  const Eigen::Vector3d r1 = s1.relativePosition(parent_, child_, &J1);
+  v.head<3>() = r1 - r0;
+  addBlock(J, 0, 0, -J0);
+  addBlock(J, 0, 1, J1);
+
+  const Eigen::Quaterniond A = s0.pose(child_).rot, B = s0.pose(parent_).rot;
+  const Eigen::Quaterniond C = s1.pose(parent_).rot, D = s1.pose(child_).rot;
+  const Eigen::Quaterniond Q = A.conjugate() * B * C.conjugate() * D;
+  const double sg = hemisphere(Q);
+  v.tail<3>() = sg * Q.vec();
+  Eigen::MatrixXd WA, WB, WC, WD;
+  s0.jacobianAngular(child_, WA);
+  s0.jacobianAngular(parent_, WB);
+  s1.jacobianAngular(parent_, WC);
+  s1.jacobianAngular(child_, WD);
+  const Eigen::Matrix3d MA = -0.5 * sg * sandwich(A.conjugate(), B * C.conjugate() * D);
+  const Eigen::Matrix3d MB = 0.5 * sg * sandwich(A.conjugate(), B * C.conjugate() * D);
+  const Eigen::Matrix3d MC = -0.5 * sg * sandwich(A.conjugate() * B * C.conjugate(), D);
+  const Eigen::Matrix3d MD = 0.5 * sg * sandwich(A.conjugate() * B * C.conjugate(), D);
+  addBlock(J, 3, 0, MA * WA + MB * WB);
+  addBlock(J, 3, 1, MC * WC + MD * WD);
+}
+
+PositionHold::PositionHold(PathContext& ctx, int t, int frame)
+    : PathTerm(at(ctx, t, frame, "posHold"), "continuity", ctx, {t - 1, t}, 3), frame_(frame) {
+  declareFrame(0, frame);
+  declareFrame(1, frame);
+}
+
+void PositionHold::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                           Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  v = s1.position(frame_) - s0.position(frame_);
+  Eigen::MatrixXd J0, J1;
+  s0.jacobianPosition(frame_, Eigen::Vector3d::Zero(), J0);
+  s1.jacobianPosition(frame_, Eigen::Vector3d::Zero(), J1);
+  addBlock(J, 0, 0, -J0);
+  addBlock(J, 0, 1, J1);
+}
+
+RotationHold::RotationHold(PathContext& ctx, int t, int frame)
+    : PathTerm(at(ctx, t, frame, "rotHold"), "dynamics", ctx, {t - 1, t}, 3), frame_(frame) {
+  declareFrame(0, frame);
+  declareFrame(1, frame);
+}
+
+void RotationHold::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                           Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const Eigen::Quaterniond a = s0.pose(frame_).rot, b = s1.pose(frame_).rot;
+  const Eigen::Quaterniond Q = a.conjugate() * b;
+  const double sg = hemisphere(Q);
+  v = sg * Q.vec();
+  const Eigen::Matrix3d M = 0.5 * sg * sandwich(a.conjugate(), b);
+  Eigen::MatrixXd W0, W1;
+  s0.jacobianAngular(frame_, W0);
+  s1.jacobianAngular(frame_, W1);
+  addBlock(J, 0, 0, -M * W0);
+  addBlock(J, 0, 1, M * W1);
+}
+
+WorldAcceleration::WorldAcceleration(PathContext& ctx, int t, int frame,
+                                     const Eigen::Vector3d& acceleration)
+    : PathTerm(at(ctx, t, frame, acceleration.isZero() ? "zeroAcc" : "gravity"), "dynamics", ctx,
+               {t - 2, t - 1, t}, 3),
+      frame_(frame), dt_(ctx.layout().dt), target_(acceleration) {
+  for (int k = 0; k < 3; ++k) declareFrame(k, frame);
+}
+
+void WorldAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                                Eigen::Ref<Eigen::MatrixXd> J) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  v = -target_ * dt_;
+  for (int k = 0; k < 3; ++k) {
+    const auto& s = st(k, x);
+    v += c[k] * s.position(frame_);
+    Eigen::MatrixXd Jp;
+    s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp);
+    addBlock(J, 0, k, c[k] * Jp);
+  }
+}
+
+PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int support)
+    : PathTerm(at(ctx, t, frame, "slide"), "dynamics", ctx, {t - 2, t - 1, t}, 2),
+      frame_(frame), support_(support), dt_(ctx.layout().dt) {
+  for (int k = 0; k < 3; ++k) declareFrame(k, frame);
+  declareFrame(2, support);
+}
+
+void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                                 Eigen::Ref<Eigen::MatrixXd> J) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+  std::vector<Eigen::MatrixXd> Jp(3);
+  for (int k = 0; k < 3; ++k) {
+    const auto& s = st(k, x);
+    dv += c[k] * s.position(frame_);
+    s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp[k]);
+  }
+  const auto& s2 = st(2, x);
+  const Eigen::Matrix3d& R = s2.rotation(support_);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d axis = R.col(i);
+    v[i] = axis.dot(dv);
+    for (int k = 0; k < 3; ++k) addBlock(J, i, k, c[k] * axis.transpose() * Jp[k]);
+    Eigen::MatrixXd Ja;
+    s2.jacobianVector(support_, Eigen::Vector3d::Unit(i), Ja);
+    addBlock(J, i, 2, dv.transpose() * Ja);
+  }
+}
+
+JointAcceleration::JointAcceleration(PathContext& ctx, int t, int frame, int entry)
+    : PathTerm(at(ctx, t, frame, "jointAcc"), "dynamics", ctx, {t - 2, t - 1, t}, 1),
+      dt_(ctx.layout().dt) {
+  for (int k = 0; k < 3; ++k) {
+    const int s = cfg(k).qStart(frame);
+    if (s < 0) throw std::logic_error("JointAcceleration: no joint at slice " + std::to_string(slice(k)));
+    q_[k] = s + entry;
+    declareQ(k, {q_[k]});
+  }
+}
+
+void JointAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                                Eigen::Ref<Eigen::MatrixXd> J) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  v[0] = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::VectorXd& q = st(k, x).q();
+    v[0] += c[k] * q[q_[k]];
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(1, q.size());
+    M(0, q_[k]) = c[k];
+    addBlock(J, 0, k, M);
+  }
+}
+
+}  // namespace corvid::pathopt::internal

@@ -1,0 +1,29 @@
+#include "pathopt/path_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace corvid::pathopt {
+
+std::string PathOptions::validate() const {
+  std::ostringstream out;
+  if (slicesPerPhase < 2) out << "slicesPerPhase must be at least 2 (is " << slicesPerPhase << "). ";
+  if (!(phaseDuration > 0)) out << "phaseDuration must be positive. ";
+  if (!(switchGapFraction > 0 && switchGapFraction < 1))
+    out << "switchGapFraction must be in (0, 1). ";
+  if (!(gravity >= 0)) out << "gravity must be >= 0. ";
+  if (!(insideMargin >= 0) || !(aboveMargin >= 0)) out << "margins must be >= 0. ";
+  if (!(accelerationWeight >= 0) || !(homingWeight >= 0) ||
+      !(regularisationWeight >= 0)) out << "cost weights must be >= 0. ";
+  if (!(collisionCandidateDistance >= collisionMargin))
+    out << "collisionCandidateDistance must be at least collisionMargin. ";
+  if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
+  if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
+  const std::string s = solver.validate();
+  if (!s.empty()) out << "solver: " << s << " ";
+  std::string r = out.str();
+  if (!r.empty()) r.pop_back();
+  return r;
+}
+
+}  // namespace corvid::pathopt

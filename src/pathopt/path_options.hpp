@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// Settings of the path problem and of its bounds P1-P3 (seed Sec. IV-V), with defaults and
+/// a validator. Units are SI: metres, seconds, kilograms, radians.
+
+#include <string>
+
+#include "optim/solver.hpp"
+
+namespace corvid::pathopt {
+
+struct PathOptions {
+  // --- timing --------------------------------------------------------------------------
+  /// P3 slices per phase (one action per phase). Action j switches at slice S(j+1)-1; the
+  /// path ends S/2 slices (at least 2) after the last switch.
+  int slicesPerPhase = 20;
+  /// Physical duration of one phase in seconds; dt = phaseDuration / slicesPerPhase.
+  double phaseDuration = 0.5;
+  /// P2/P1: time between the slice just before and just after a switch, as a fraction of a
+  /// phase (the original used 2 %).
+  double switchGapFraction = 0.02;
+
+  // --- physics -------------------------------------------------------------------------
+  double gravity = 9.81;  ///< m/s^2, along -z of the world
+  double insideMargin = 0.02;  ///< inside: margin to every face of the object's box (m)
+  double aboveMargin = 0.02;   ///< above: margin to every edge of the support's top (m)
+
+  // --- costs ---------------------------------------------------------------------------
+  /// Control cost weight: w * integral of |qdd|^2 dt over the robot joints (P3). P1/P2 use
+  /// the minimum of that integral over rest-to-rest moves, 12 |dq|^2 / T^3, per gap.
+  double accelerationWeight = 1.0;
+  /// Homing: w * integral of |q - q0|^2 dt over the robot joints.
+  double homingWeight = 0.01;
+  /// w * |x - x_init|^2 over every non-robot decision variable (object joints, impulse
+  /// magnitudes): keeps directions that only inequalities touch (a free object near the
+  /// table) from drifting in the interior-point iterations. Small enough not to matter for
+  /// costs (1e-2 per m^2).
+  double regularisationWeight = 1e-2;
+
+  // --- constraints ---------------------------------------------------------------------
+  bool collisionAvoidance = true;  ///< signed distance >= collisionMargin for pairs not meant to touch
+  double collisionMargin = 0.0;    ///< m
+  /// Pairs enter the program when their distance at the initial guess is below this (m).
+  double collisionCandidateDistance = 0.15;
+  bool jointLimits = true;  ///< robot joint limits as variable bounds
+
+  // --- solving -------------------------------------------------------------------------
+  /// A bound is feasible when its total violation (sum |h| + sum max(0, g)) is below this.
+  double feasibilityTolerance = 1e-3;
+  /// Wall-clock limit per bound solve in seconds (P3 with its P2 initialisation counts once).
+  double timeLimit = 10.0;
+  /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
+  /// adaptive barrier update, which needed fewer iterations on the physics scenes.
+  optim::SolverOptions solver = defaultSolverOptions();
+
+  static optim::SolverOptions defaultSolverOptions() {
+    optim::SolverOptions s;
+    s.adaptiveMu = true;
+    return s;
+  }
+  /// P3 only: plan collision-free robot motions between P2 keyframes with OMPL RRTConnect
+  /// before the path solve (the initial guess only).
+  bool omplInitialisation = false;
+  /// Add the curvature of the equality constraints that depend on robot joints (central
+  /// differences of J^T lambda: the robot kinematics' second derivatives) to the
+  /// Gauss-Newton Hessian; distances always contribute their analytic convex part.
+  bool numericCurvature = false;
+  /// When a solve ends infeasible, solve once more from the same start with
+  /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
+  bool curvatureFallback = true;
+  unsigned seed = 0;  ///< for the randomised parts (OMPL initialisation)
+
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
+};
+
+}  // namespace corvid::pathopt

@@ -1,0 +1,453 @@
+#include "pathopt/path_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "collision/broad_phase.hpp"
+#include "pathopt/features.hpp"
+#include "pathopt/path_layout.hpp"
+#include "pathopt/path_term.hpp"
+
+namespace corvid::pathopt {
+
+using internal::ConstraintEffect;
+using internal::FrameMode;
+using internal::ModeKind;
+using internal::PathContext;
+using internal::PathTerm;
+using optim::TermKind;
+
+struct PathProblem::Impl {
+  const geometry::Scene* scene = nullptr;
+  PathOptions options;
+  internal::SkeletonModel model;
+  internal::SliceLayout layout;
+  std::unique_ptr<PathContext> ctx;
+  optim::Problem problem;
+  Eigen::VectorXd x0;
+  std::vector<std::string> groups;
+  double constantViolation = 0;
+  std::vector<int> lambdaVars;
+
+  void add(const std::shared_ptr<PathTerm>& term, TermKind kind, bool countIfConstant = true) {
+    if (term->isConstant()) {
+      if (!countIfConstant || kind == TermKind::kCost) return;
+      Eigen::VectorXd v(term->dimension());
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(term->dimension(), term->variables().size());
+      term->evaluate(x0, v, J);
+      for (int i = 0; i < v.size(); ++i)
+        constantViolation += kind == TermKind::kEquality ? std::abs(v[i]) : std::max(0.0, v[i]);
+      return;
+    }
+    if (kind == TermKind::kEquality && options.numericCurvature && !term->hasCurvature() &&
+        term->dependsOnRobot())
+      term->enableNumericCurvature(true);
+    problem.addTerm(term, kind);
+    groups.push_back(term->group());
+  }
+
+  const FrameMode& mode(int t, int f) const { return model.modes[ctx->epoch(t)][f]; }
+  int switchSliceOfEpoch(int e) const { return e <= 0 ? -1 : layout.switchSlice[e - 1]; }
+  bool jointIn(int t, int f, int gen) const {
+    return t >= 0 && ctx->config(t).findBlock(f, gen) >= 0;
+  }
+  bool isP3() const { return layout.level == BoundLevel::kPath; }
+
+  /// Steps whose impulse involves frame f at slice t.
+  bool impulseAt(int t, int f) const {
+    for (int j = 0; j < model.numSteps; ++j) {
+      if (layout.switchSlice[j] != t) continue;
+      for (const auto& c : model.constraints[j])
+        if (c.predicate == Predicate::kImpulse && (c.frames[0] == f || c.frames[1] == f))
+          return true;
+    }
+    return false;
+  }
+
+  double bodyMass(int t, int f) const {
+    const auto& s = ctx->config(t);
+    const int root = s.bodyRoot(f);
+    double m = 0;
+    for (int g = 0; g < s.numFrames(); ++g)
+      if (s.bodyRoot(g) == root) m += s.frame(g).mass;
+    if (!(m > 0))
+      throw std::invalid_argument("impulse exchange needs a positive mass on the body of '" +
+                                  s.frame(f).name + "'");
+    return m;
+  }
+
+  void build(const PathProblem* coarse, const Eigen::VectorXd* coarseX, const PathProblem& self);
+  void addVariables();
+  void addCosts();
+  void addModeTerms();
+  void addEffectTerms();
+  void addCollisionTerms();
+  std::vector<int> effectSlices(const ConstraintEffect& c) const;
+  bool projectableToP1(const ConstraintEffect& c) const;
+};
+
+void PathProblem::Impl::addVariables() {
+  const Eigen::VectorXd base = model.configQ0[0];
+  x0.resize(layout.numSliceVars);
+  std::set<int> robotQ(model.robotQ.begin(), model.robotQ.end());
+  for (int t = 0; t < layout.numSlices; ++t) {
+    const auto& s = ctx->config(t);
+    const auto names = s.qNames();
+    const Eigen::VectorXd lo = s.qLower(), hi = s.qUpper();
+    for (int i = 0; i < s.numQ(); ++i) {
+      const bool limited = options.jointLimits || !robotQ.count(i);
+      problem.addVariable(names[i] + "@" + std::to_string(t),
+                          limited ? lo[i] : optim::Problem::kInfinity * -1,
+                          limited ? hi[i] : optim::Problem::kInfinity);
+    }
+    x0.segment(layout.varOffset[t], s.numQ()) = model.configQ0[layout.epoch[t]];
+  }
+  if (isP3()) {
+    for (int j = 0; j < model.numSteps; ++j)
+      for (const auto& c : model.constraints[j])
+        if (c.predicate == Predicate::kImpulse) {
+          lambdaVars.push_back(problem.addVariable("impulse" + std::to_string(j), 0.0));
+          x0.conservativeResize(x0.size() + 1);
+          x0[x0.size() - 1] = 0.0;
+        }
+  }
+}
+
+void PathProblem::Impl::addCosts() {
+  for (int t = 0; t < layout.numSlices; ++t) {
+    const double duration = ctx->time(t) - (t == 0 ? 0.0 : ctx->time(t - 1));
+    if (isP3()) {
+      add(std::make_shared<internal::ControlAcceleration>(*ctx, t, options.accelerationWeight),
+          TermKind::kCost);
+    } else {
+      add(std::make_shared<internal::ControlGap>(*ctx, t, options.accelerationWeight),
+          TermKind::kCost);
+    }
+    if (options.homingWeight > 0)
+      add(std::make_shared<internal::Homing>(*ctx, t, options.homingWeight, duration),
+          TermKind::kCost);
+  }
+}
+
+void PathProblem::Impl::addModeTerms() {
+  const Eigen::Vector3d g(0, 0, -options.gravity);
+  const int nf = scene->numFrames();
+  for (int t = 0; t < layout.numSlices; ++t) {
+    for (int f = 0; f < nf; ++f) {
+      const FrameMode& m = mode(t, f);
+      if (m.kind == ModeKind::kNone) continue;
+      const auto& cfg = ctx->config(t);
+      if (cfg.qStart(f) < 0) continue;  // resting as loaded: no degrees of freedom
+      const bool created = m.since > 0 && switchSliceOfEpoch(m.since) == t;
+      const bool held = !created && jointIn(t - 1, f, m.generation);
+      const auto type = cfg.frame(f).joint.type;
+      const bool impulse = impulseAt(t, f);
+      // A free joint seen for the first time in this level (P1's first slice) needs its
+      // quaternion scale fixed; later slices inherit it through the holds.
+      if (!created && !held && type == geometry::JointType::kFree)
+        add(std::make_shared<internal::QuaternionNorm>(*ctx, t, f), TermKind::kEquality);
+      switch (m.kind) {
+        case ModeKind::kStable:
+        case ModeKind::kPush: {
+          if (created) {
+            add(std::make_shared<internal::RelativePoseHold>(*ctx, t, f, m.parent), TermKind::kEquality);
+            if (type == geometry::JointType::kFree)
+              add(std::make_shared<internal::QuaternionNorm>(*ctx, t, f), TermKind::kEquality);
+          } else if (held) {
+            std::vector<int> entries;
+            if (m.kind == ModeKind::kPush) {
+              entries = {2};
+            } else {
+              for (int i = 0; i < cfg.frame(f).joint.dim(); ++i) entries.push_back(i);
+            }
+            add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
+          }
+          if (m.kind == ModeKind::kPush) {
+            add(std::make_shared<internal::Distance>(*ctx, t, m.pusher, f, 1.0, 0.0, "push"),
+                TermKind::kEquality);
+            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, false), TermKind::kEquality);
+            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, true), TermKind::kInequality);
+            if (!created && t >= 1) {
+              add(std::make_shared<internal::PushLine>(*ctx, t, f, false), TermKind::kEquality);
+              add(std::make_shared<internal::PushLine>(*ctx, t, f, true), TermKind::kInequality);
+            }
+          }
+          break;
+        }
+        case ModeKind::kFree: {
+          if (created) {
+            add(std::make_shared<internal::RotationHold>(*ctx, t, f), TermKind::kEquality);
+            add(std::make_shared<internal::QuaternionNorm>(*ctx, t, f), TermKind::kEquality);
+            if (!isP3())
+              add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
+          } else if (held) {
+            add(std::make_shared<internal::JointHold>(*ctx, t, f, std::vector<int>{3, 4, 5, 6}),
+                TermKind::kEquality);
+            if (isP3() && !impulse)
+              add(std::make_shared<internal::WorldAcceleration>(*ctx, t, f, g), TermKind::kEquality);
+          }
+          break;
+        }
+        case ModeKind::kSlide: {
+          if (created) {
+            if (!isP3())
+              add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
+          } else if (held && isP3() && !impulse) {
+            add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
+                TermKind::kEquality);
+            if (jointIn(t - 2, f, m.generation))
+              add(std::make_shared<internal::JointAcceleration>(*ctx, t, f, 2), TermKind::kEquality);
+          }
+          break;
+        }
+        case ModeKind::kNone: break;
+      }
+    }
+  }
+  if (!isP3()) return;
+  // Switch rule (seed IV-B): zero acceleration of the switching object at its switch slice,
+  // except when it takes part in an impulse exchange there.
+  for (int j = 0; j < model.numSteps; ++j) {
+    const int s = layout.switchSlice[j];
+    for (int f : model.switchedFrames[j])
+      if (!impulseAt(s, f))
+        add(std::make_shared<internal::WorldAcceleration>(*ctx, s, f, Eigen::Vector3d::Zero()),
+            TermKind::kEquality);
+  }
+}
+
+std::vector<int> PathProblem::Impl::effectSlices(const ConstraintEffect& c) const {
+  const int s = layout.switchSlice[c.step];
+  if (s < 0) return {};
+  if (!c.persistent) return {s};
+  std::vector<int> out;
+  for (int t = s; t < layout.numSlices && layout.epoch[t] == c.step + 1; ++t) out.push_back(t);
+  return out;
+}
+
+bool PathProblem::Impl::projectableToP1(const ConstraintEffect& c) const {
+  if (c.predicate == Predicate::kImpulse) return false;
+  const int K = model.numSteps;
+  const auto& finalCfg = model.configs[K];
+  for (int f : c.frames) {
+    const ModeKind k = model.modes[c.step + 1][f].kind;
+    if (k == ModeKind::kFree || k == ModeKind::kSlide || k == ModeKind::kPush) return false;
+    for (int j = c.step + 1; j < K; ++j)
+      for (int moved : model.switchedFrames[j])
+        if (finalCfg.isAncestor(moved, f) || model.configs[c.step + 1].isAncestor(moved, f))
+          return false;
+  }
+  return true;
+}
+
+void PathProblem::Impl::addEffectTerms() {
+  const int K = model.numSteps;
+  for (int j = 0; j < K; ++j) {
+    for (const ConstraintEffect& c : model.constraints[j]) {
+      std::vector<int> slices;
+      if (layout.level == BoundLevel::kPose && j < K - 1) {
+        if (projectableToP1(c)) slices = {1};
+      } else {
+        slices = effectSlices(c);
+      }
+      for (int t : slices) {
+        const int a = c.frames[0], b = c.frames[1];
+        switch (c.predicate) {
+          case Predicate::kTouch:
+            add(std::make_shared<internal::Distance>(*ctx, t, a, b, 1.0, 0.0, "touch"), TermKind::kEquality);
+            break;
+          case Predicate::kInside:
+            add(std::make_shared<internal::Inside>(*ctx, t, a, b, options.insideMargin), TermKind::kInequality);
+            break;
+          case Predicate::kAbove:
+            add(std::make_shared<internal::Above>(*ctx, t, a, b, options.aboveMargin), TermKind::kInequality);
+            break;
+          case Predicate::kImpulse: {
+            if (!isP3()) break;
+            const int before = t - 1;
+            const FrameMode& mx = mode(before, model.configs[ctx->epoch(before)].bodyRoot(a));
+            const FrameMode& mxa = mode(before, a);
+            const bool dynamic = mx.kind == ModeKind::kFree || mx.kind == ModeKind::kSlide ||
+                                 mxa.kind == ModeKind::kFree || mxa.kind == ModeKind::kSlide;
+            const FrameMode& my = mode(t, b);
+            const int support = my.kind == ModeKind::kSlide ? my.parent : -1;
+            int lambda = -1;
+            int count = 0;
+            for (int jj = 0; jj <= j; ++jj)
+              for (const auto& cc : model.constraints[jj])
+                if (cc.predicate == Predicate::kImpulse) {
+                  if (&cc == &c) lambda = lambdaVars[count];
+                  ++count;
+                }
+            add(std::make_shared<internal::Impulse>(*ctx, t, a, b, lambda,
+                                                    dynamic ? bodyMass(t, a) : 0.0, bodyMass(t, b),
+                                                    dynamic, support),
+                TermKind::kEquality);
+            break;
+          }
+          default: break;
+        }
+      }
+    }
+  }
+}
+
+void PathProblem::Impl::addCollisionTerms() {
+  if (!options.collisionAvoidance) return;
+  const int K = model.numSteps;
+  for (int t = 0; t < layout.numSlices; ++t) {
+    const auto& cfg = ctx->config(t);
+    const auto& st = ctx->state(t, x0);
+    collision::BroadPhase bp(cfg);
+    bp.update(st);
+    // Pairs meant to touch around t: the frames of the current and the upcoming action.
+    std::set<std::pair<int, int>> touching;
+    auto mark = [&](int a, int b) {
+      const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
+      touching.insert({std::min(ra, rb), std::max(ra, rb)});
+    };
+    int current = -1, upcoming = -1;
+    for (int j = 0; j < K; ++j) {
+      const int s = layout.switchSlice[j];
+      if (s < 0) continue;
+      if (s <= t) current = j;
+      if (s >= t && upcoming < 0) upcoming = j;
+    }
+    for (int j : {current, upcoming}) {
+      if (j < 0) continue;
+      for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
+      for (int f : model.switchedFrames[j]) {
+        const FrameMode& m = model.modes[j + 1][f];
+        if (m.parent >= 0) mark(f, m.parent);
+        if (m.pusher >= 0) mark(f, m.pusher);
+        const FrameMode& before = model.modes[j][f];
+        if (before.parent >= 0) mark(f, before.parent);
+      }
+    }
+    for (int f = 0; f < cfg.numFrames(); ++f) {
+      const FrameMode& m = mode(t, f);
+      if (m.kind == ModeKind::kNone) continue;
+      if (m.parent >= 0) mark(f, m.parent);
+      if (m.pusher >= 0) mark(f, m.pusher);
+    }
+    for (auto [a, b] : bp.candidatePairs(options.collisionCandidateDistance)) {
+      const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
+      if (touching.count({std::min(ra, rb), std::max(ra, rb)})) continue;
+      if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) continue;
+      add(std::make_shared<internal::Distance>(*ctx, t, a, b, -1.0, options.collisionMargin,
+                                               "collision"),
+          TermKind::kInequality, false);
+    }
+  }
+}
+
+void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* coarseX,
+                              const PathProblem& self) {
+  ctx = std::make_unique<PathContext>(model, layout);
+  addVariables();
+  if (coarse && coarseX) {
+    const Eigen::VectorXd xi = self.interpolateFrom(*coarse, *coarseX);
+    x0.head(xi.size()) = xi;
+  }
+  addCosts();
+  if (options.regularisationWeight > 0) {
+    std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
+    auto regularise = [&](const std::vector<int>& vars) {
+      if (vars.empty()) return;
+      Eigen::VectorXd init(vars.size());
+      for (size_t i = 0; i < vars.size(); ++i) init[i] = x0[vars[i]];
+      add(std::make_shared<internal::Regularisation>(*ctx, vars, init, options.regularisationWeight),
+          TermKind::kCost);
+    };
+    for (int t = 0; t < layout.numSlices; ++t) {
+      std::vector<int> vars;
+      for (int i = 0; i < ctx->numQ(t); ++i)
+        if (!robot.count(i)) vars.push_back(layout.varOffset[t] + i);
+      regularise(vars);
+    }
+    regularise(lambdaVars);
+  }
+  addModeTerms();
+  addEffectTerms();
+  addCollisionTerms();
+}
+
+PathProblem::PathProblem(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
+                         const PathOptions& options, const PathProblem* coarse,
+                         const Eigen::VectorXd* coarseX)
+    : impl_(std::make_unique<Impl>()) {
+  const std::string invalid = options.validate();
+  if (!invalid.empty()) throw std::invalid_argument(invalid);
+  if (skeleton.steps.empty()) throw std::invalid_argument("empty skeleton");
+  impl_->scene = &scene;
+  impl_->options = options;
+  impl_->model = internal::buildSkeletonModel(scene, skeleton);
+  impl_->layout = internal::buildSliceLayout(impl_->model, level, options);
+  impl_->build(coarse, coarseX, *this);
+}
+
+PathProblem::~PathProblem() = default;
+
+BoundLevel PathProblem::level() const { return impl_->layout.level; }
+const optim::Problem& PathProblem::problem() const { return impl_->problem; }
+const Eigen::VectorXd& PathProblem::initialGuess() const { return impl_->x0; }
+int PathProblem::numSlices() const { return impl_->layout.numSlices; }
+double PathProblem::dt() const { return impl_->layout.dt; }
+double PathProblem::sliceTime(int t) const { return impl_->layout.time.at(t); }
+const std::vector<int>& PathProblem::switchSlices() const { return impl_->layout.switchSlice; }
+const std::string& PathProblem::termGroup(int i) const { return impl_->groups.at(i); }
+double PathProblem::constantViolation() const { return impl_->constantViolation; }
+int PathProblem::sliceVariable(int t) const { return impl_->layout.varOffset.at(t); }
+int PathProblem::sliceSize(int t) const { return impl_->ctx->numQ(t); }
+
+std::vector<SliceState> PathProblem::sliceStates(const Eigen::VectorXd& x) const {
+  const Impl& I = *impl_;
+  std::vector<SliceState> out;
+  const int nf = I.scene->numFrames();
+  for (int t = 0; t < I.layout.numSlices; ++t) {
+    SliceState s;
+    s.time = I.layout.time[t];
+    geometry::SceneState st(I.ctx->config(t));
+    st.setQ(x.segment(I.layout.varOffset[t], I.ctx->numQ(t)));
+    for (int f = 0; f < nf; ++f) {
+      s.poses.push_back(st.pose(f));
+      s.modes.push_back(internal::modeString(I.ctx->config(t), I.mode(t, f)));
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
+                                             const Eigen::VectorXd& coarseX) const {
+  const Impl& I = *impl_;
+  const Impl& C = *coarse.impl_;
+  if (C.layout.level != BoundLevel::kSequence || C.model.numSteps != I.model.numSteps)
+    throw std::invalid_argument("interpolateFrom: needs a P2 problem of the same skeleton");
+  Eigen::VectorXd x = I.x0;
+  const int K = I.model.numSteps;
+  for (int t = 0; t < I.layout.numSlices; ++t) {
+    const int e = I.layout.epoch[t];
+    const int n = I.ctx->numQ(t);
+    // Keyframes of epoch e in the coarse problem: (time, q) pairs in this epoch's layout.
+    std::vector<std::pair<double, Eigen::VectorXd>> keys;
+    if (e == 0) keys.push_back({0.0, I.model.configQ0[0]});
+    for (int c = 0; c < C.layout.numSlices; ++c)
+      if (C.layout.epoch[c] == e)
+        keys.push_back({C.layout.time[c], coarseX.segment(C.layout.varOffset[c], n)});
+    Eigen::VectorXd q = keys.front().second;
+    const double time = I.layout.time[t];
+    if (keys.size() >= 2) {
+      const double t0 = keys.front().first, t1 = keys.back().first;
+      const double a = t1 > t0 ? std::clamp((time - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+      q = (1 - a) * keys.front().second + a * keys.back().second;
+    }
+    (void)K;
+    x.segment(I.layout.varOffset[t], n) = q;
+  }
+  return x;
+}
+
+}  // namespace corvid::pathopt

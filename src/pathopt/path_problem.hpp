@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// The nonlinear program of one bound of one skeleton (seed Sec. IV-V): decision variables
+/// (the configuration of every slice in its epoch's layout, plus impulse magnitudes), the
+/// terms of every predicate, costs, limits and collision avoidance, and the initial guess.
+/// solveBound() (bound.hpp) is the usual entry point; this class is exposed for tests and
+/// tools that inspect or check the program.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/scene.hpp"
+#include "optim/problem.hpp"
+#include "pathopt/bound.hpp"
+#include "pathopt/path_options.hpp"
+#include "pathopt/skeleton.hpp"
+
+namespace corvid::pathopt {
+
+class PathProblem {
+ public:
+  /// Builds the program. For kPath, `coarse` and `coarseX` (a P2 problem of the same
+  /// skeleton and its solution) give the initial guess by interpolation; otherwise every
+  /// slice starts at its epoch's configuration at the scene's q0. Throws
+  /// std::invalid_argument when the skeleton does not fit the scene (message names the step
+  /// and frame) or the options are invalid. The scene must outlive the problem.
+  PathProblem(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
+              const PathOptions& options, const PathProblem* coarse = nullptr,
+              const Eigen::VectorXd* coarseX = nullptr);
+  ~PathProblem();
+  PathProblem(const PathProblem&) = delete;
+  PathProblem& operator=(const PathProblem&) = delete;
+
+  BoundLevel level() const;
+  const optim::Problem& problem() const;
+  const Eigen::VectorXd& initialGuess() const;
+  int numSlices() const;
+  /// Seconds per slice for P3 (0 for P1/P2, whose slices are irregular).
+  double dt() const;
+  /// Time of slice t in seconds.
+  double sliceTime(int t) const;
+  /// Per skeleton step, the slice of its switch (-1 when this level has none).
+  const std::vector<int>& switchSlices() const;
+  /// Group of term i of problem() (e.g. "control", "touch", "impulse", "collision").
+  const std::string& termGroup(int i) const;
+  /// Violation of the terms that depend on no variable (evaluated once at build time).
+  double constantViolation() const;
+  /// World poses and modes of every frame at every slice, for the decision vector x.
+  std::vector<SliceState> sliceStates(const Eigen::VectorXd& x) const;
+  /// The P3 initial guess interpolated from a P2 problem of the same skeleton and its x.
+  Eigen::VectorXd interpolateFrom(const PathProblem& coarse, const Eigen::VectorXd& coarseX) const;
+  /// Index of the first variable of slice t, and the number of q entries of that slice.
+  int sliceVariable(int t) const;
+  int sliceSize(int t) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace corvid::pathopt

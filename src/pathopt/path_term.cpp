@@ -1,0 +1,128 @@
+#include "pathopt/path_term.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace corvid::pathopt::internal {
+
+PathContext::PathContext(const SkeletonModel& model, const SliceLayout& layout)
+    : model_(model), layout_(layout) {
+  for (int t = 0; t < layout.numSlices; ++t) {
+    states_.push_back(std::make_unique<geometry::SceneState>(model.configs[layout.epoch[t]]));
+    cached_.emplace_back();
+    valid_.push_back(false);
+  }
+  prefix_ = std::make_unique<geometry::SceneState>(model.configs[0]);
+  prefix_->setQ(model.configQ0[0]);
+}
+
+const geometry::Scene& PathContext::config(int t) const {
+  return model_.configs[t < 0 ? 0 : layout_.epoch[t]];
+}
+
+const geometry::SceneState& PathContext::state(int t, const Eigen::VectorXd& x) {
+  if (t < 0) return *prefix_;
+  const int n = numQ(t);
+  const double* seg = x.data() + layout_.varOffset[t];
+  if (!valid_[t] || std::memcmp(cached_[t].data(), seg, sizeof(double) * n) != 0) {
+    cached_[t] = Eigen::Map<const Eigen::VectorXd>(seg, n);
+    states_[t]->setQ(cached_[t]);
+    valid_[t] = true;
+  }
+  return *states_[t];
+}
+
+PathTerm::PathTerm(std::string name, std::string group, PathContext& ctx, std::vector<int> slices,
+                   int dim, std::vector<int> extraVars)
+    : ctx_(ctx), name_(std::move(name)), group_(std::move(group)), slices_(std::move(slices)),
+      dim_(dim) {
+  for (int t : slices_) {
+    if (t < 0) {
+      colOffset_.push_back(-1);
+      continue;
+    }
+    colOffset_.push_back(static_cast<int>(vars_.size()));
+    const int off = ctx.varOffset(t);
+    for (int i = 0; i < ctx.numQ(t); ++i) vars_.push_back(off + i);
+  }
+  for (int v : extraVars) {
+    extraCol_.push_back(static_cast<int>(vars_.size()));
+    vars_.push_back(v);
+  }
+}
+
+void PathTerm::declareFrame(int k, int frame) {
+  if (colOffset_[k] < 0) return;
+  for (int q : cfg(k).dofsOf(frame)) columns_.push_back(colOffset_[k] + q);
+}
+
+void PathTerm::declareQ(int k, const std::vector<int>& q) {
+  if (colOffset_[k] < 0) return;
+  for (int i : q) columns_.push_back(colOffset_[k] + i);
+}
+
+void PathTerm::declareExtra(int e) { columns_.push_back(extraCol_[e]); }
+
+std::vector<std::pair<int, int>> PathTerm::pattern() const {
+  std::vector<int> cols = columns_;
+  std::sort(cols.begin(), cols.end());
+  cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+  std::vector<std::pair<int, int>> p;
+  for (int r = 0; r < dim_; ++r)
+    for (int c : cols) p.emplace_back(r, c);
+  return p;
+}
+
+void PathTerm::evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> value,
+                        Eigen::Ref<Eigen::MatrixXd> jacobian) const {
+  compute(x, value, jacobian);
+}
+
+bool PathTerm::dependsOnRobot() const {
+  const auto& rq = ctx_.model().robotQ;
+  for (int col : columns_) {
+    for (size_t k = 0; k < slices_.size(); ++k) {
+      if (colOffset_[k] < 0) continue;
+      const int local = col - colOffset_[k];
+      if (local >= 0 && local < ctx_.numQ(slices_[k]) &&
+          std::find(rq.begin(), rq.end(), local) != rq.end())
+        return true;
+    }
+  }
+  return false;
+}
+
+void PathTerm::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                            Eigen::Ref<Eigen::MatrixXd> H) const {
+  std::vector<int> cols = columns_;
+  std::sort(cols.begin(), cols.end());
+  cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+  const int nv = static_cast<int>(vars_.size());
+  Eigen::VectorXd v(dim_);
+  Eigen::MatrixXd Jp(dim_, nv), Jm(dim_, nv);
+  Eigen::VectorXd xp = x;
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(cols.size(), cols.size());
+  const double h = 1e-6;
+  for (size_t i = 0; i < cols.size(); ++i) {
+    const int var = vars_[cols[i]];
+    xp[var] = x[var] + h;
+    Jp.setZero();
+    compute(xp, v, Jp);
+    xp[var] = x[var] - h;
+    Jm.setZero();
+    compute(xp, v, Jm);
+    xp[var] = x[var];
+    const Eigen::VectorXd dg = (Jp - Jm).transpose() * weights / (2 * h);
+    for (size_t k = 0; k < cols.size(); ++k) D(k, i) = dg[cols[k]];
+  }
+  for (size_t i = 0; i < cols.size(); ++i)
+    for (size_t k = 0; k < cols.size(); ++k) H(cols[k], cols[i]) += 0.5 * (D(k, i) + D(i, k));
+}
+
+void PathTerm::addBlock(Eigen::Ref<Eigen::MatrixXd> J, int row0, int k,
+                        const Eigen::MatrixXd& M) const {
+  if (colOffset_[k] < 0) return;
+  J.block(row0, colOffset_[k], M.rows(), M.cols()) += M;
+}
+
+}  // namespace corvid::pathopt::internal

@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// Internal: the per-solve data of a path problem (one SceneState per slice, refreshed
+/// lazily from the decision vector) and PathTerm, the base of every feature: a value over a
+/// window of consecutive slices (the prefix slices -1, -2 hold the initial configuration and
+/// have no variables) plus optional extra variables, with the sparsity declared up front.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/scene_state.hpp"
+#include "optim/problem.hpp"
+#include "pathopt/path_layout.hpp"
+
+namespace corvid::pathopt::internal {
+
+class PathContext {
+ public:
+  PathContext(const SkeletonModel& model, const SliceLayout& layout);
+  PathContext(const PathContext&) = delete;
+  PathContext& operator=(const PathContext&) = delete;
+
+  const SkeletonModel& model() const { return model_; }
+  const SliceLayout& layout() const { return layout_; }
+  /// The state of slice t at x (t < 0: the initial configuration, independent of x).
+  const geometry::SceneState& state(int t, const Eigen::VectorXd& x);
+  const geometry::Scene& config(int t) const;
+  int epoch(int t) const { return t < 0 ? 0 : layout_.epoch[t]; }
+  int numQ(int t) const { return t < 0 ? 0 : config(t).numQ(); }
+  int varOffset(int t) const { return t < 0 ? -1 : layout_.varOffset[t]; }
+  double time(int t) const { return t < 0 ? (t + 1) * layout_.dt : layout_.time[t]; }
+
+ private:
+  const SkeletonModel& model_;
+  const SliceLayout& layout_;
+  std::vector<std::unique_ptr<geometry::SceneState>> states_;
+  std::vector<Eigen::VectorXd> cached_;
+  std::vector<bool> valid_;
+  std::unique_ptr<geometry::SceneState> prefix_;
+};
+
+class PathTerm : public optim::Term {
+ public:
+  PathTerm(std::string name, std::string group, PathContext& ctx, std::vector<int> slices,
+           int dim, std::vector<int> extraVars = {});
+
+  std::string name() const override { return name_; }
+  const std::string& group() const { return group_; }
+  int dimension() const override { return dim_; }
+  const std::vector<int>& variables() const override { return vars_; }
+  std::vector<std::pair<int, int>> pattern() const override;
+  void evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> value,
+                Eigen::Ref<Eigen::MatrixXd> jacobian) const override;
+
+  /// True when no row depends on any variable (the term is a constant).
+  bool isConstant() const { return columns_.empty(); }
+
+  /// Enables the constraint curvature by central differences of J^T w over the term's
+  /// declared columns (2 evaluations per column).
+  void enableNumericCurvature(bool on) { numericCurvature_ = on; }
+  bool hasCurvature() const override { return numericCurvature_; }
+  /// Whether a declared column is a robot joint of its slice (the term then inherits the
+  /// curvature of the robot's kinematics).
+  bool dependsOnRobot() const;
+  void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                    Eigen::Ref<Eigen::MatrixXd> H) const override;
+
+ protected:
+  virtual void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> value,
+                       Eigen::Ref<Eigen::MatrixXd> jacobian) const = 0;
+
+  /// Declares that every row may depend on the dofs moving `frame` at window slice k.
+  void declareFrame(int k, int frame);
+  /// Declares q entries (indices into slice k's q) as dependencies.
+  void declareQ(int k, const std::vector<int>& q);
+  /// Declares extra variable e (index into extraVars).
+  void declareExtra(int e);
+
+  const geometry::SceneState& st(int k, const Eigen::VectorXd& x) const {
+    return ctx_.state(slices_[k], x);
+  }
+  const geometry::Scene& cfg(int k) const { return ctx_.config(slices_[k]); }
+  int slice(int k) const { return slices_[k]; }
+  /// Adds M (rows x numQ of slice k) into the jacobian at row0 and slice k's columns.
+  void addBlock(Eigen::Ref<Eigen::MatrixXd> J, int row0, int k, const Eigen::MatrixXd& M) const;
+  int colOffset(int k) const { return colOffset_[k]; }
+  int extraCol(int e) const { return extraCol_[e]; }
+
+  PathContext& ctx_;
+
+ private:
+  std::string name_, group_;
+  std::vector<int> slices_;
+  int dim_;
+  std::vector<int> vars_;
+  std::vector<int> colOffset_;  // per window slice, -1 for prefix slices
+  std::vector<int> extraCol_;
+  std::vector<int> columns_;    // declared local columns (sorted unique when used)
+  bool numericCurvature_ = false;
+};
+
+}  // namespace corvid::pathopt::internal

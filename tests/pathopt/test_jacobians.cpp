@@ -1,0 +1,93 @@
+// Finite-difference checks of every term of the built programs (every feature in its real
+// context), at random configurations and at solutions (in contact), and of the assembled
+// Jacobian against the declared sparsity.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "optim/finite_difference.hpp"
+#include "pathopt/path_problem.hpp"
+#include "test_scenes.hpp"
+
+namespace corvid::pathopt {
+namespace {
+
+using namespace testing;
+
+struct Case {
+  const char* name;
+  SceneSpec spec;
+  Skeleton skeleton;
+};
+
+std::vector<Case> cases() {
+  SceneSpec two;
+  two.secondBall = true;
+  SceneSpec throwSpec;
+  throwSpec.target = true;
+  SceneSpec tray;
+  tray.tray = true;
+  return {
+      {"graspPlace", tray, {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}},
+      {"throwLand", throwSpec, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}},
+      {"hitFlying", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hit("ball", "ball2")}}},
+      {"hitSlide", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hitSlide("ball", "ball2", "table")}}},
+      {"heldHit", two, {{grasp("gripper", "ball"), hit("ball", "ball2")}}},
+  };
+}
+
+/// Perturbs x so that checks are not at the special initial point (quaternions stay
+/// non-degenerate).
+Eigen::VectorXd jitter(const Eigen::VectorXd& x, double amount, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amount, amount);
+  Eigen::VectorXd y = x;
+  for (int i = 0; i < y.size(); ++i) y[i] += u(rng);
+  return y;
+}
+
+void checkEveryTerm(const PathProblem& pp, const Eigen::VectorXd& x, const std::string& where) {
+  const auto& terms = pp.problem().terms();
+  ASSERT_FALSE(terms.empty());
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const optim::JacobianCheck c = optim::checkTerm(*terms[i].term, x, 1e-6, 2e-4);
+    EXPECT_TRUE(c.ok) << where << " term " << terms[i].term->name() << ": " << c.report();
+  }
+}
+
+class EveryFeature : public ::testing::TestWithParam<int> {};
+
+TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
+  const Case c = cases()[GetParam()];
+  const Scene scene = armScene(c.spec);
+  PathOptions o;
+  o.slicesPerPhase = 4;
+  for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
+    PathProblem pp(scene, c.skeleton, level, o);
+    const std::string where = std::string(c.name) + " P" + std::to_string(static_cast<int>(level));
+    checkEveryTerm(pp, jitter(pp.initialGuess(), 0.05, 7), where + " random");
+    const optim::JacobianCheck all =
+        optim::checkProblem(pp.problem(), jitter(pp.initialGuess(), 0.05, 8), 1e-6, 2e-4);
+    EXPECT_TRUE(all.ok) << where << " assembled: " << all.report();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Skeletons, EveryFeature, ::testing::Range(0, 5));
+
+TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
+  std::set<std::string> groups;
+  PathOptions o;
+  o.slicesPerPhase = 4;
+  for (const Case& c : cases()) {
+    const Scene scene = armScene(c.spec);
+    PathProblem pp(scene, c.skeleton, BoundLevel::kPath, o);
+    for (size_t i = 0; i < pp.problem().terms().size(); ++i) groups.insert(pp.termGroup(i));
+  }
+  for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
+                        "inside", "above", "collision"})
+    EXPECT_TRUE(groups.count(g)) << g;
+}
+
+}  // namespace
+}  // namespace corvid::pathopt

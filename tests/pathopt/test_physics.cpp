@@ -1,0 +1,153 @@
+// Physics of solved bounds, checked from the world poses alone: free flight under gravity,
+// momentum exchange along the contact normal, planar constant-velocity slides, a grasp and
+// place, and an unreachable target.
+
+#include <gtest/gtest.h>
+
+#include "collision/signed_distance.hpp"
+#include "pathopt/bound.hpp"
+#include "test_scenes.hpp"
+
+namespace corvid::pathopt {
+namespace {
+
+using namespace testing;
+
+Eigen::Vector3d pos(const BoundResult& r, int t, int frame) { return r.slices.at(t).poses.at(frame).pos; }
+
+Eigen::Vector3d velocityChange(const BoundResult& r, int t, int f) {
+  return (pos(r, t, f) - 2 * pos(r, t - 1, f) + pos(r, t - 2, f)) / r.dt;
+}
+
+PathOptions testOptions() {
+  PathOptions o;
+  o.slicesPerPhase = 10;
+  return o;
+}
+
+TEST(Physics, ThrownBallFollowsGravityAndReachesTheTarget) {
+  SceneSpec spec;
+  spec.target = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int ball = scene.index("ball"), target = scene.index("target"), grip = scene.index("gripper");
+  const int release = r.switchSlices[1], landing = r.switchSlices[2];
+  EXPECT_EQ(r.slices[release - 1].modes[ball], "stable:gripper");
+  EXPECT_EQ(r.slices[release].modes[ball], "free");
+  const Eigen::Vector3d g(0, 0, -9.81);
+  for (int t = release + 1; t < static_cast<int>(r.slices.size()); ++t) {
+    const Eigen::Vector3d a = velocityChange(r, t, ball) / r.dt;
+    EXPECT_LT((a - g).norm() / 9.81, 1e-4) << "slice " << t << " acceleration " << a.transpose();
+  }
+  // Released with the gripper's velocity (zero acceleration at the switch slice).
+  EXPECT_LT(velocityChange(r, release, ball).norm(), 1e-4);
+  // The ball left the arm's reach: it travelled over a metre to the target box.
+  EXPECT_GT((pos(r, landing, ball) - pos(r, release, grip)).norm(), 0.5);
+  const auto d = collision::shapeDistance(scene.frame(ball).shape, r.slices[landing].poses[ball],
+                                          scene.frame(target).shape, r.slices[landing].poses[target]);
+  EXPECT_NEAR(d.distance, 0.0, 1e-4);
+}
+
+TEST(Physics, FlyingBallHitsRestingBallAlongTheNormal) {
+  SceneSpec spec;
+  spec.standBall = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "ball"), throwStep("gripper", "ball"), hit("ball", "ball2")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int a = scene.index("ball"), b = scene.index("ball2");
+  const int s = r.switchSlices[2];
+  const double ma = scene.frame(a).mass, mb = scene.frame(b).mass;
+  const Eigen::Vector3d dva = velocityChange(r, s, a), dvb = velocityChange(r, s, b);
+  ASSERT_GT(dvb.norm(), 0.05) << "the struck ball must start moving";
+  EXPECT_LT((ma * dva + mb * dvb).norm(), 1e-4 * mb * dvb.norm() + 1e-6) << "momentum";
+  const auto d = collision::shapeDistance(scene.frame(a).shape, r.slices[s].poses[a],
+                                          scene.frame(b).shape, r.slices[s].poses[b]);
+  EXPECT_NEAR(d.distance, 0.0, 1e-4);
+  // Impulse on the struck ball along the normal, pointing away from the striker.
+  EXPECT_LT(dvb.normalized().cross(d.normal).norm(), 1e-3);
+  EXPECT_LT(dvb.dot(d.normal), 0.0);
+  EXPECT_EQ(r.slices[s - 1].modes[b], "stable:world");
+  EXPECT_EQ(r.slices[s].modes[b], "free");
+}
+
+TEST(Physics, HitBallSlidesPlanarWithConstantVelocity) {
+  SceneSpec spec;
+  spec.secondBall = true;
+  spec.goalBlock = true;
+  const Scene scene = armScene(spec);
+  // The held ball strikes (the robot absorbs the reaction, the impulse lies in the plane);
+  // the struck ball must slide over to the goal block within one phase.
+  const Skeleton sk{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
+                     land("ball2", "goal")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int b = scene.index("ball2");
+  const int s = r.switchSlices[1];
+  const int T = static_cast<int>(r.slices.size());
+  EXPECT_EQ(r.slices[s].modes[b], "slide:table");
+  const Eigen::Vector3d v0 = (pos(r, s, b) - pos(r, s - 1, b)) / r.dt;
+  EXPECT_GT(v0.norm(), 0.05);
+  const int arrival = r.switchSlices[2];
+  EXPECT_EQ(r.slices[arrival].modes[b], "slide:table");
+  for (int t = s; t < T; ++t) {
+    EXPECT_NEAR(pos(r, t, b).z(), 0.43, 1e-9) << "planar";
+    const Eigen::Vector3d v = (pos(r, t, b) - pos(r, t - 1, b)) / r.dt;
+    EXPECT_LT((v - v0).norm(), 1e-4) << "constant velocity at slice " << t;
+  }
+}
+
+TEST(Physics, GraspAndPlaceIsFeasibleAndRestsOnTheTray) {
+  SceneSpec spec;
+  spec.tray = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "ball"), place("gripper", "ball", "tray")}};
+  for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
+    const BoundResult r = solveBound(scene, sk, level, testOptions());
+    ASSERT_TRUE(r.feasible) << r.briefReport();
+    EXPECT_LT(r.equalityViolation + r.inequalityViolation, 1e-3);
+    const int ball = scene.index("ball"), tray = scene.index("tray");
+    const auto& last = r.slices.back();
+    EXPECT_EQ(last.modes[ball], "stable:tray");
+    const Eigen::Vector3d rel = last.poses[tray].inverse() * last.poses[ball].pos;
+    EXPECT_NEAR(rel.z(), 0.5 * (0.02 + 0.06), 1e-6);
+    EXPECT_LE(std::abs(rel.x()), 0.1 - 0.02 + 1e-6);
+    EXPECT_LE(std::abs(rel.y()), 0.1 - 0.02 + 1e-6);
+    if (level == BoundLevel::kPath) {
+      // The ball rests on the tray after the place and sat still in the gripper before.
+      const int s = r.switchSlices[1];
+      for (int t = s; t < static_cast<int>(r.slices.size()); ++t)
+        EXPECT_LT((pos(r, t, ball) - pos(r, s, ball)).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(Physics, UnreachableTargetIsInfeasibleWithinBoundedTime) {
+  SceneSpec spec;
+  spec.farBall = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "farBall")}};
+  PathOptions o = testOptions();
+  o.timeLimit = 2.0;
+  for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
+    const BoundResult r = solveBound(scene, sk, level, o);
+    EXPECT_FALSE(r.feasible) << r.briefReport();
+    EXPECT_NE(r.status, BoundStatus::kInvalid);
+    EXPECT_GT(r.equalityViolation + r.inequalityViolation, 1.0);  // ~2 m short of the ball
+    EXPECT_LT(r.seconds, 2 * o.timeLimit + 1.0);
+  }
+}
+
+TEST(Physics, MalformedSkeletonsAreReportedNotThrown) {
+  const Scene scene = armScene();
+  const Skeleton sk{{grasp("gripper", "noSuchFrame")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPose, testOptions());
+  EXPECT_EQ(r.status, BoundStatus::kInvalid);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.message.find("noSuchFrame"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace corvid::pathopt
