@@ -233,6 +233,17 @@ class Viewer {
   }
 }
 
+function describe(traj) {
+  const parts = [];
+  if (typeof traj.cost === 'number') parts.push('cost ' + traj.cost.toFixed(3));
+  const v = traj.violation || {};
+  if (typeof v.eq === 'number') parts.push(`violation eq ${v.eq.toExponential(1)} ineq ${(v.ineq || 0).toExponential(1)}`);
+  const goal = (traj.goal || []).map((g) => g.literal).filter(Boolean);
+  if (goal.length) parts.push('goal ' + goal.join(' '));
+  parts.push(`${traj.slices} slices of ${traj.dt} s`);
+  return parts.join(' · ');
+}
+
 function main() {
   const data = JSON.parse($('corvid-data').textContent);
   const solutions = data.solutions || [];
@@ -264,6 +275,7 @@ function main() {
       shown = k;
       items.forEach((li, i) => li.classList.toggle('current', i === k));
       $('title').textContent = solutions[k].label || data.title || 'corvid trajectory';
+      $('info').textContent = describe(solutions[k].trajectory);
     }
     if (h.t !== undefined && h.t !== '') {
       const f = Math.max(0, Math.min(1, parseFloat(h.t) || 0));
