@@ -3,6 +3,7 @@
 #   corvid bench suites/rss18.yaml
 name: rss18
 time_limit: 60
+grace: 15          # bound solves in flight finish after the limit; give them time to report
 memory_limit: 4096
 seeds: [1, 2, 3]
 problems:
@@ -10,4 +11,4 @@ problems:
 planners:
   - name: mbts
     kind: lgp
-    options: [--solutions, 12]
+    options: [--solutions, 12, --threads, 1]   # one core per run: runs go in parallel
