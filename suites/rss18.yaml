@@ -12,3 +12,4 @@ planners:
   - name: mbts
     kind: lgp
     options: [--solutions, 12, --threads, 1]   # one core per run: runs go in parallel
+    verify: true                               # corvid verify on every solution

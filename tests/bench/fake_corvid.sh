@@ -9,6 +9,7 @@
 set -u
 if [ "${1:-}" = "--version" ]; then echo "corvid 9.9.9-fake"; exit 0; fi
 cmd=$1; shift
+if [ "$cmd" = verify ]; then grep -q '"bad"' "$1" && exit 1; exit 0; fi
 plan_file= out= seed=0 time_limit=
 positional=()
 while [ $# -gt 0 ]; do
@@ -83,4 +84,10 @@ mkdir -p "$out"
   done
   echo ']}'
 } > "$out/summary.json"
+for i in $(seq 1 "$n"); do
+  mkdir -p "$out/solution-$i"
+  # the last solution fails `verify` when the directives say `bad-last`
+  if has bad-last && [ "$i" = "$n" ]; then echo '{"tag": "bad"}'; else echo '{"tag": "good"}'; fi \
+    > "$out/solution-$i/trajectory.json"
+done
 exit "$code"

@@ -277,9 +277,9 @@ class Runs(Workspace):
         self.problem("d", "hog 300")
         self.problem("e", "hang")
         self.problem("f", "exit 77")
-        self.lgp_problem("p1", "solutions 3", "cost 3")
+        self.lgp_problem("p1", "solutions 3", "cost 3", "bad-last")
         path = self.suite(lgp=True, time_limit=2, memory=100, planners=[
-            {"name": "plain"}, {"name": "mbts", "kind": "lgp"}])
+            {"name": "plain"}, {"name": "mbts", "kind": "lgp", "verify": True}])
         self.run_suite(path, "--jobs", "2", "--no-plots")
         # a and b only succeed when they ran at the same time (the rendezvous).
         a, b = self.record("plain.dom.a.s1"), self.record("plain.dom.b.s1")
@@ -300,6 +300,8 @@ class Runs(Workspace):
         self.assertEqual((m["status"], m["solved"], m["cost"], m["lgp"]["num_solutions"]),
                          ("success", True, 27.0, 3))
         self.assertEqual(m["lgp"]["bounds"]["P3"]["count"], 3)
+        self.assertEqual(m["verify"], {"checked": 3, "passed": 2, "results": {
+            "solution-1": "success", "solution-2": "success", "solution-3": "plan-invalid"}})
         for r in (a, m):
             self.assertEqual(r["corvid_version"], "corvid 9.9.9-fake")
             self.assertTrue(r["host"] and r["cpu"])

@@ -18,7 +18,7 @@ CSV_COLUMNS = [
     "status", "exit_code", "killed_for", "solved", "wall_time", "cpu_time", "solve_time",
     "max_rss_mib", "cost", "plan_length", "expansions", "generated", "best_known_cost",
     "coverage", "quality", "agile", "lgp_solutions", "lgp_first_solution_time",
-    "lgp_best_cost",
+    "lgp_best_cost", "verified", "verify_checked",
 ] + ["%s_%s" % (lv, f) for lv in LEVELS for f in ("count", "feasible", "mean_seconds")]
 
 
@@ -29,6 +29,8 @@ def flat_row(r):
     row["lgp_solutions"] = lgp.get("num_solutions")
     row["lgp_first_solution_time"] = lgp.get("first_solution_time")
     row["lgp_best_cost"] = lgp.get("best_cost")
+    row["verified"] = (r.get("verify") or {}).get("passed")
+    row["verify_checked"] = (r.get("verify") or {}).get("checked")
     for lv in LEVELS:
         b = (lgp.get("bounds") or {}).get(lv) or {}
         row["%s_count" % lv] = b.get("count")
@@ -70,6 +72,7 @@ RUN_PROPERTIES = [
     ("agile score", "REAL", lambda r: r.get("agile")),
     ("solutions", "INTEGER", lambda r: (r.get("lgp") or {}).get("num_solutions")),
     ("first solution time", "REAL", lambda r: (r.get("lgp") or {}).get("first_solution_time")),
+    ("verified solutions", "INTEGER", lambda r: (r.get("verify") or {}).get("passed")),
 ] + [("%s %s" % (lv, what), typ,
       (lambda lv, key: lambda r: ((r.get("lgp") or {}).get("bounds") or {}).get(lv, {}).get(key))
       (lv, key))

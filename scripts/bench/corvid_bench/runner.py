@@ -16,6 +16,7 @@ from .progress import Progress
 
 POLL_SECONDS = 0.05
 TERM_TO_KILL_SECONDS = 1.0
+VERIFY_SECONDS = 120
 
 
 def run_dir(out_dir, run):
@@ -207,7 +208,29 @@ class ActiveRun:
                 rec["solve_time"] = lgp["first_solution_time"]
             else:
                 rec["solve_time"] = None
+            if run.planner.verify and lgp.get("num_solutions"):
+                rec["verify"] = verify_solutions(suite, os.path.join(self.workdir, "out"))
         return rec
+
+
+def verify_solutions(suite, out_dir):
+    """`corvid verify` on every solution-K/trajectory.json of an LGP run: how many passed,
+    and the exit status of each (1 = a physics check failed)."""
+    results = {}
+    for name in sorted(os.listdir(out_dir)):
+        traj = os.path.join(out_dir, name, "trajectory.json")
+        if not (name.startswith("solution-") and os.path.isfile(traj)):
+            continue
+        try:
+            out = subprocess.run([suite.corvid, "verify", traj], capture_output=True, text=True,
+                                 timeout=VERIFY_SECONDS)
+            results[name] = exit_codes.status_of(out.returncode)
+        except subprocess.TimeoutExpired:
+            results[name] = exit_codes.EXIT_CODE_NAMES[exit_codes.TIMEOUT]
+        except OSError:
+            results[name] = exit_codes.CRASHED
+    return {"checked": len(results), "passed": sum(v == "success" for v in results.values()),
+            "results": results}
 
 
 def pending_runs(suite, out_dir, runs):

@@ -32,8 +32,10 @@ class Problem:
 class Planner:
     """A named planner configuration: which kind of problem it runs on and its options."""
 
-    def __init__(self, name, kind, options, command=None, seed_flag=None, env=None):
+    def __init__(self, name, kind, options, command=None, seed_flag=None, env=None,
+                 verify=False):
         self.name = name
+        self.verify = verify
         self.kind = kind
         self.options = options
         self.command = command
@@ -169,7 +171,7 @@ def _planner(entry, where):
     env = {str(k): str(v) for k, v in (entry.get("env") or {}).items()}
     return Planner(name, kind, [str(o) for o in options],
                    [str(c) for c in command] if command else None,
-                   entry.get("seed_flag", "--seed"), env)
+                   entry.get("seed_flag", "--seed"), env, bool(entry.get("verify", False)))
 
 
 class Suite:
