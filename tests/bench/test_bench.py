@@ -163,6 +163,13 @@ class Parsers(unittest.TestCase):
         self.assertEqual(stats, {"expanded": 7, "generated": 300, "search_time_s": 0.25,
                                  "peak_memory_mib": 12, "plan_cost": 1000.0})
 
+    def test_reported_settings(self):
+        text = ("planner: lazy-gbfs(h=ff(cost=one),preferred=true)\nstatus: solved\n"
+                "expanded: 12\nsearch time: 0.5 s\nplan 1: length 3, cost 3\n")
+        stats = records.parse_statistics(text)
+        self.assertEqual(records.parse_reported(text, stats), {
+            "planner": "lazy-gbfs(h=ff(cost=one),preferred=true)", "status": "solved"})
+
     def test_plan_and_anytime_files(self):
         d = tempfile.mkdtemp()
         try:

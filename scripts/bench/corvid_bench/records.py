@@ -73,6 +73,25 @@ def parse_statistics(text):
     return stats
 
 
+_TEXT_LINE = re.compile(r"^([a-z][a-z _-]{0,40}):\s+(\S.*?)\s*$")
+
+
+def parse_reported(text, stats):
+    """The non-numeric `name: value` lines a planner printed (e.g. `planner: lazy-gbfs(...)`,
+    its full configuration, or `status: solved`), as {normalised_name: text}; names already
+    in `stats` are left out."""
+    reported = {}
+    for line in text.splitlines():
+        m = _TEXT_LINE.match(line)
+        if not m:
+            continue
+        name = re.sub(r"[^a-z0-9]+", "_", m.group(1)).strip("_")
+        if name not in stats and name not in reported and not any(
+                k.startswith(name + "_") for k in stats):
+            reported[name] = m.group(2)[:500]
+    return reported
+
+
 def pick(stats, *names):
     """The first statistic present among `names` (exact normalised names)."""
     for n in names:

@@ -160,7 +160,8 @@ class ActiveRun:
         if self.spawn_error:
             status = exit_codes.CRASHED
         with open(os.path.join(self.workdir, "stdout.txt"), errors="replace") as f:
-            stats = records.parse_statistics(f.read())
+            text = f.read()
+        stats = records.parse_statistics(text)
         rec = {
             "format": records.RECORD_FORMAT,
             "run_id": run.id, "index": run.index, "suite": suite.name,
@@ -177,7 +178,7 @@ class ActiveRun:
             "cpu_time": round(rusage.ru_utime + rusage.ru_stime, 6) if rusage else None,
             "max_rss_mib": round(max(self.max_rss / 2**20,
                                      (rusage.ru_maxrss / 1024) if rusage else 0), 3),
-            "statistics": stats,
+            "statistics": stats, "reported": records.parse_reported(text, stats),
             "expansions": records.pick(stats, "expanded", "expansions", "expanded_states",
                                        "nodes_expanded"),
             "generated": records.pick(stats, "generated", "generated_states"),
