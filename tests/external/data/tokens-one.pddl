@@ -1,0 +1,5 @@
+(define (problem one-use)
+  (:domain tokens)
+  (:objects a b)
+  (:init (token))
+  (:goal (done a)))
