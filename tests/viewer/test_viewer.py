@@ -39,8 +39,8 @@ def corvid():
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                   "--no-first-run", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--enable-unsafe-swiftshader",
-                  "--use-angle=swiftshader", "--hide-scrollbars", "--window-size=900,600",
-                  "--virtual-time-budget=3000"]
+                  "--use-angle=swiftshader", "--hide-scrollbars", "--window-size=720,480",
+                  "--virtual-time-budget=1000"]
 
 
 def make_gallery(run):
@@ -145,6 +145,7 @@ class Viewer(unittest.TestCase):
 
         n0, x0, y0 = ball_pixels(early)
         n1, x1, y1 = ball_pixels(late)
+        print("ball pixels %d at (%.0f, %.0f) and %d at (%.0f, %.0f)" % (n0, x0, y0, n1, x1, y1))
         self.assertGreater(n0, 30)
         self.assertGreater(n1, 30)
         self.assertGreater(numpy.hypot(x1 - x0, y1 - y0), 40)  # the ball moved on screen
