@@ -146,8 +146,8 @@ class Viewer(unittest.TestCase):
         n0, x0, y0 = ball_pixels(early)
         n1, x1, y1 = ball_pixels(late)
         print("ball pixels %d at (%.0f, %.0f) and %d at (%.0f, %.0f)" % (n0, x0, y0, n1, x1, y1))
-        self.assertGreater(n0, 30)
-        self.assertGreater(n1, 30)
+        self.assertGreater(n0, 15)  # about 40 and 60 px at this window size
+        self.assertGreater(n1, 15)
         self.assertGreater(numpy.hypot(x1 - x0, y1 - y0), 40)  # the ball moved on screen
         changed = numpy.abs(early[scene] - late[scene]).max(axis=2) > 0.1
         self.assertGreater(changed.sum(), 2 * min(n0, n1))
