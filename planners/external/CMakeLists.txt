@@ -12,9 +12,11 @@ set(CORVID_STRIPS_DIR ${CORVID_SOURCE_DIR}/scripts/strips-planner)
 if(CORVID_NPM)
   add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/strips-planner.stamp
-    COMMAND ${CORVID_NPM} ci --prefix ${CORVID_STRIPS_DIR} --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -DNPM=${CORVID_NPM} -DDIR=${CORVID_STRIPS_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake
     COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/strips-planner.stamp
     DEPENDS ${CORVID_STRIPS_DIR}/package.json ${CORVID_STRIPS_DIR}/package-lock.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake
     COMMENT "npm ci: the strips planner (scripts/strips-planner)"
     VERBATIM)
   add_custom_target(corvid_strips_planner ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/strips-planner.stamp)
