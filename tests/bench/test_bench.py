@@ -364,6 +364,31 @@ class Runs(Workspace):
         write(path, text)
         self.assertIn("3 plain.dom.d.s1 pending", self.run_suite(path, "--list").stdout)
 
+    def test_resume_after_sigkill_kills_leftover_runs(self):
+        self.problem("a", "cost 2")
+        self.problem("e", "hang")
+        path = self.suite(time_limit=60)
+        proc = subprocess.Popen([HARNESS, path, "-q", "--jobs", "2", "--no-report"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        child_file = os.path.join(self.dir, "out", "work", "plain.dom.e.s1", "child.pid")
+        record_a = os.path.join(self.dir, "out", "runs", "plain.dom.a.s1.json")
+        def started():
+            return os.path.exists(record_a) and os.path.exists(child_file) and \
+                os.path.getsize(child_file) > 0
+
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not started():
+            time.sleep(0.02)
+        proc.kill()
+        proc.wait(timeout=10)
+        with open(child_file) as f:
+            child = int(f.read())
+        self.assertTrue(_alive(child), "the hung run should outlive a SIGKILLed harness")
+        self.problem("e", "cost 1")  # the same command line: resumed, not stale
+        self.run_suite(path, "--jobs", "2", "--no-report")
+        self.assertFalse(_alive(child), "the resumed suite left the old run's group running")
+        self.assertEqual(self.record("plain.dom.e.s1")["status"], "success")
+
     def test_ompl_log(self):
         self.problem("a", "cost 4")
         self.problem("b", "exit 12")

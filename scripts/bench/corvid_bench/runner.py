@@ -87,10 +87,39 @@ def _kill_group(pgid, sig):
         pass
 
 
+GROUP_FILE = ".group"
+
+
+def _start_ticks(pid):
+    """The start time of a process (clock ticks since boot), which tells a reused pid apart."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            stat = f.read()
+        return stat[stat.rindex(")") + 2:].split()[19]
+    except (OSError, ValueError, IndexError):
+        return "?"
+
+
+def kill_leftover_group(workdir):
+    """Kills the process group a harness that was itself killed (SIGKILL, a crash) left
+    running for this run, recognised by the leader's pid and start time in its folder."""
+    try:
+        with open(os.path.join(workdir, GROUP_FILE)) as f:
+            pid, ticks = f.read().split()
+        pid = int(pid)
+    except (OSError, ValueError):
+        return False
+    if _start_ticks(pid) != ticks:
+        return False
+    _kill_group(pid, signal.SIGKILL)
+    return True
+
+
 class ActiveRun:
     def __init__(self, suite, run, out_dir):
         self.run = run
         self.workdir = run_dir(out_dir, run)
+        kill_leftover_group(self.workdir)
         shutil.rmtree(self.workdir, ignore_errors=True)
         os.makedirs(self.workdir)
         self.argv = build_command(suite, run, self.workdir)
@@ -110,6 +139,8 @@ class ActiveRun:
                                          stdin=subprocess.DEVNULL, stdout=self.stdout,
                                          stderr=self.stderr, start_new_session=True)
             self.spawn_error = None
+            with open(os.path.join(self.workdir, GROUP_FILE), "w") as f:
+                f.write("%d %s\n" % (self.proc.pid, _start_ticks(self.proc.pid)))
         except OSError as e:
             self.proc = None
             self.spawn_error = str(e)
