@@ -8,7 +8,7 @@ endif()
 foreach(t ExitCodeTable SuiteFile Parsers Scores Runs.test_parallel_runs_limits_and_statuses
           Runs.test_one_job_at_a_time Runs.test_resume_after_interrupt
           Runs.test_resume_after_sigkill_kills_leftover_runs Runs.test_ompl_log
-          Runs.test_slurm_array Runs.test_plots Runs.test_report_links_the_plots)
+          Runs.test_slurm_array Runs.test_plots Runs.test_report_links_the_plots_and_views)
   add_test(NAME bench.${t}
            COMMAND ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py ${t})
   set_tests_properties(bench.${t} PROPERTIES TIMEOUT 120

@@ -10,6 +10,7 @@ set -u
 if [ "${1:-}" = "--version" ]; then echo "corvid 9.9.9-fake"; exit 0; fi
 cmd=$1; shift
 if [ "$cmd" = verify ]; then grep -q '"bad"' "$1" && exit 1; exit 0; fi
+if [ "$cmd" = view ]; then echo "<html>gallery of $1</html>" > "$3"; exit 0; fi
 plan_file= out= seed=0 time_limit=
 positional=()
 while [ $# -gt 0 ]; do

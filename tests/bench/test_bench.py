@@ -513,11 +513,21 @@ class Runs(Workspace):
         self.assertEqual(plots._steps([(0.5, 9.0), (1.0, 9.5), (2.0, 6.0)], 10.0),
                          ([0.5, 2.0, 2.0, 10.0], [9.0, 9.0, 6.0, 6.0]))
 
-    def test_report_links_the_plots(self):
+    def test_report_links_the_plots_and_views(self):
         self.problem("a", "cost 4")
-        self.run_suite(self.suite(), "--jobs", "1")
+        self.lgp_problem("p1", "solutions 2")
+        self.run_suite(self.suite(lgp=True, planners=[
+            {"name": "plain"}, {"name": "mbts", "kind": "lgp"}]), "--jobs", "2")
         with open(os.path.join(self.dir, "out", "report.html")) as f:
-            self.assertIn("plots/scores.png", f.read())
+            html = f.read()
+        self.assertIn("plots/scores.png", html)
+        gallery = "work/mbts.lgp.p1.s1/out/gallery.html"
+        self.assertIn("<li><a href='%s'>mbts.lgp.p1.s1</a>: 2 solutions, best cost 28</li>"
+                      % gallery, html)
+        with open(os.path.join(self.dir, "out", gallery)) as f:
+            self.assertIn("gallery of", f.read())
+        with open(os.path.join(self.dir, "out", "report.md")) as f:
+            self.assertIn("- [mbts.lgp.p1.s1](%s): 2 solutions" % gallery, f.read())
 
 
 def _alive(pid):

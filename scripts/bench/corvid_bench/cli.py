@@ -3,6 +3,7 @@
 import argparse
 import os
 import signal
+import subprocess
 import sys
 
 from . import outputs, records, report, runner, scores, slurm
@@ -55,6 +56,29 @@ def finished_records(suite, out_dir):
     return result
 
 
+def write_galleries(suite, out_dir, recs):
+    """`corvid view` galleries of the solutions of every solved LGP run, for the report's
+    links: [(run_id, path relative to out_dir, solutions, best cost)]."""
+    galleries = []
+    for r in recs:
+        if r["kind"] != "lgp" or not r.get("solved"):
+            continue
+        run_out = os.path.join(runner.work_dir(out_dir, r["run_id"]), "out")
+        page = os.path.join(run_out, "gallery.html")
+        summary = os.path.join(run_out, "summary.json")
+        if not os.path.exists(page) or (os.path.exists(summary) and
+                                        os.path.getmtime(page) < os.path.getmtime(summary)):
+            try:
+                subprocess.run([suite.corvid, "view", run_out, "-o", page],
+                               capture_output=True, timeout=120)
+            except (OSError, subprocess.TimeoutExpired):
+                pass
+        if os.path.exists(page):
+            galleries.append((r["run_id"], os.path.relpath(page, out_dir),
+                              (r.get("lgp") or {}).get("num_solutions"), r.get("cost")))
+    return galleries
+
+
 def write_outputs(suite, out_dir, make_plots=True, stream=sys.stderr):
     recs = finished_records(suite, out_dir)
     if not recs:
@@ -77,13 +101,14 @@ def write_outputs(suite, out_dir, make_plots=True, stream=sys.stderr):
         from . import plots  # matplotlib is loaded only when plots are wanted
         plot_files = [p for p in plots.all_plots(recs, os.path.join(out_dir, "plots"))
                       if p.endswith(".png")]
-    md = report.markdown(recs, info)
+    galleries = write_galleries(suite, out_dir, recs)
+    md = report.markdown(recs, info, galleries)
     if len(recs) < len(suite.runs):
         md += "\n%d of %d runs finished; run the suite again to resume.\n" % (
             len(recs), len(suite.runs))
     write_atomic(os.path.join(out_dir, "report.md"), md)
     write_atomic(os.path.join(out_dir, "report.html"), report.html_report(
-        recs, info, [os.path.relpath(p, out_dir) for p in plot_files]))
+        recs, info, [os.path.relpath(p, out_dir) for p in plot_files], galleries))
     written += [os.path.join(out_dir, "report.md"), os.path.join(out_dir, "report.html")]
     return written + plot_files
 

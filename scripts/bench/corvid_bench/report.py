@@ -80,7 +80,7 @@ def tables(records):
     return out
 
 
-def markdown(records, suite_info):
+def markdown(records, suite_info, galleries=()):
     lines = ["# Benchmark %s" % suite_info["name"], ""]
     lines.append("%d runs, time limit %s s, memory limit %s MiB, seeds %s; host %s, %s; %s."
                  % (len(records), _fmt(suite_info["time_limit"]), suite_info["memory_limit"],
@@ -94,10 +94,15 @@ def markdown(records, suite_info):
         for row in rows:
             lines.append("| " + " | ".join(str(c).replace("|", "\\|") for c in row) + " |")
         lines.append("")
+    if galleries:
+        lines += ["## Solutions (3D views)", ""]
+        lines += ["- [%s](%s): %s solutions, best cost %s" % (run_id, path, n, _fmt(cost))
+                  for run_id, path, n, cost in galleries]
+        lines.append("")
     return "\n".join(lines)
 
 
-def html_report(records, suite_info, plots=()):
+def html_report(records, suite_info, plots=(), galleries=()):
     e = html.escape
     parts = ["<!DOCTYPE html>", "<html><head><meta charset='utf-8'>",
              "<title>Benchmark %s</title>" % e(suite_info["name"]),
@@ -116,6 +121,11 @@ def html_report(records, suite_info, plots=()):
         for row in rows:
             parts.append("<tr>%s</tr>" % "".join("<td>%s</td>" % e(str(c)) for c in row))
         parts.append("</table>")
+    if galleries:
+        parts.append("<h2>Solutions (3D views)</h2><ul>")
+        parts += ["<li><a href='%s'>%s</a>: %s solutions, best cost %s</li>"
+                  % (e(path), e(run_id), n, e(_fmt(cost))) for run_id, path, n, cost in galleries]
+        parts.append("</ul>")
     if plots:
         parts.append("<h2>Plots</h2>")
         parts += ["<img src='%s' alt='%s'>" % (e(p), e(p)) for p in plots]

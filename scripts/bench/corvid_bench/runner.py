@@ -19,8 +19,13 @@ TERM_TO_KILL_SECONDS = 1.0
 VERIFY_SECONDS = 120
 
 
+def work_dir(out_dir, run_id):
+    """The folder a run works in (its cwd, TMPDIR, logs and outputs)."""
+    return os.path.join(out_dir, "work", run_id)
+
+
 def run_dir(out_dir, run):
-    return os.path.join(out_dir, "work", run.id)
+    return work_dir(out_dir, run.id)
 
 
 def build_command(suite, run, workdir):
