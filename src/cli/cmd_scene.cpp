@@ -31,8 +31,8 @@ std::string roles(unsigned r) {
 std::string shapeText(const geometry::Shape& s) {
   if (!s.hasGeometry()) return "-";
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%s [%.3f %.3f %.3f] r=%.3f", geometry::shapeTypeName(s.type), s.size.x(),
-                s.size.y(), s.size.z(), s.radius);
+  std::snprintf(buf, sizeof buf, "%s [%.3f %.3f %.3f] r=%.3f", geometry::shapeTypeName(s.type),
+                s.size.x(), s.size.y(), s.size.z(), s.radius);
   return buf;
 }
 
@@ -55,10 +55,11 @@ int check(const std::string& path, double contact, bool robotFrames) {
       continue;
     const auto p = st.pose(f).pos;
     char buf[512];
-    std::snprintf(buf, sizeof buf, "  %3d %-26s parent %-22s %-9s pos (%7.3f %7.3f %7.3f) %-40s mass %.3g  %s\n", f,
+    std::snprintf(buf, sizeof buf,
+                  "  %3d %-26s parent %-22s %-9s pos (%7.3f %7.3f %7.3f) %-40s mass %.3g  %s\n", f,
                   fr.name.c_str(), fr.parent < 0 ? "world" : sc.frame(fr.parent).name.c_str(),
-                  geometry::jointTypeName(fr.joint.type), p.x(), p.y(), p.z(), shapeText(fr.shape).c_str(),
-                  fr.mass, roles(fr.roles).c_str());
+                  geometry::jointTypeName(fr.joint.type), p.x(), p.y(), p.z(),
+                  shapeText(fr.shape).c_str(), fr.mass, roles(fr.roles).c_str());
     std::cout << buf;
   }
   std::cout << "\ndegrees of freedom:\n";
@@ -67,12 +68,13 @@ int check(const std::string& path, double contact, bool robotFrames) {
   for (int i = 0; i < sc.numQ(); ++i) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "  q[%2d] %-22s %8.4f  limits [%s, %s]\n", i,
-                  names[static_cast<size_t>(i)].c_str(), sc.q0()(i), limit(lo(i)).c_str(), limit(hi(i)).c_str());
+                  names[static_cast<size_t>(i)].c_str(), sc.q0()(i), limit(lo(i)).c_str(),
+                  limit(hi(i)).c_str());
     std::cout << buf;
   }
   auto pairs = collision::pairsWithin(st, contact);
-  std::cout << "\npairs in contact (signed distance <= " << contact << " m) or penetration: " << pairs.size()
-            << "\n";
+  std::cout << "\npairs in contact (signed distance <= " << contact
+            << " m) or penetration: " << pairs.size() << "\n";
   for (const auto& p : pairs) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "  %-26s %-26s %+.5f m  %s\n", sc.frame(p.a).name.c_str(),
@@ -87,7 +89,8 @@ int run(int argc, char** argv) {
   std::string action, path;
   double contact = 1e-3;
   bool all = false;
-  ArgParser args("corvid scene", "Inspect scene files (YAML with a URDF robot; see docs/geometry.md).");
+  ArgParser args("corvid scene",
+                 "Inspect scene files (YAML with a URDF robot; see docs/geometry.md).");
   args.positional("ACTION", &action, "what to do: check");
   args.positional("SCENE", &path, "the scene file");
   args.option("contact", &contact, "pairs closer than this (m) count as in contact", 0.0, 1.0);

@@ -25,7 +25,8 @@ BroadPhase::BroadPhase(const geometry::Scene& scene) : scene_(&scene) {
 }
 
 void BroadPhase::update(const geometry::SceneState& s) {
-  for (int f : frames_) boxes_[static_cast<size_t>(f)] = worldAabb(scene_->frame(f).shape, s.pose(f));
+  for (int f : frames_)
+    boxes_[static_cast<size_t>(f)] = worldAabb(scene_->frame(f).shape, s.pose(f));
 }
 
 const Aabb& BroadPhase::box(int frame) const { return boxes_.at(static_cast<size_t>(frame)); }

@@ -3,10 +3,9 @@
 /// Broad phase: the pairs of frames whose inflated world bounding boxes overlap (sort and
 /// sweep on x), restricted to the pairs Scene::collisionPairActive admits.
 
+#include <Eigen/Core>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/scene_state.hpp"
 

@@ -26,7 +26,8 @@ struct Simplex {
 /// Affine projection of the origin onto the face idx[0..K]; true when the face is
 /// non-degenerate and every barycentric coordinate is positive.
 template <int K>
-bool affineClosest(const Simplex& s, const int* idx, std::array<double, 4>& lam, Eigen::Vector3d& p) {
+bool affineClosest(const Simplex& s, const int* idx, std::array<double, 4>& lam,
+                   Eigen::Vector3d& p) {
   const Eigen::Vector3d& w0 = s.v[static_cast<size_t>(idx[0])].w;
   Eigen::Matrix<double, 3, K> E;
   for (int j = 0; j < K; ++j) E.col(j) = s.v[static_cast<size_t>(idx[j + 1])].w - w0;
@@ -66,8 +67,12 @@ bool reduceToClosest(Simplex& s, Eigen::Vector3d& closest) {
         lam[0] = 1;
         p = s.v[static_cast<size_t>(idx[0])].w;
         break;
-      case 2: ok = affineClosest<1>(s, idx, lam, p); break;
-      case 3: ok = affineClosest<2>(s, idx, lam, p); break;
+      case 2:
+        ok = affineClosest<1>(s, idx, lam, p);
+        break;
+      case 3:
+        ok = affineClosest<2>(s, idx, lam, p);
+        break;
       default:
         if (affineClosest<3>(s, idx, lam, p)) return false;
         ok = false;
@@ -113,7 +118,8 @@ void ccdCenter(const void* obj, ccd_vec3_t* center) {
 /// GJK on the translated cores gives the exact contact features: the witness pair (so that
 /// the Jacobian uses the right points), a refined normal n' and the depth along n',
 /// t . n' - gap. Two or three such steps converge to the minimal translation.
-bool penetration(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt, CoreDistance& out) {
+bool penetration(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt,
+                 CoreDistance& out) {
   ccd_t ccd;
   CCD_INIT(&ccd);
   ccd.support1 = ccdSupport;

@@ -14,8 +14,9 @@ std::vector<PairDistance> pairsWithin(const geometry::SceneState& s, double thre
     DistanceResult r = frameDistance(s, a, b);
     if (r.distance <= threshold) out.push_back({a, b, r});
   }
-  std::sort(out.begin(), out.end(),
-            [](const PairDistance& x, const PairDistance& y) { return x.result.distance < y.result.distance; });
+  std::sort(out.begin(), out.end(), [](const PairDistance& x, const PairDistance& y) {
+    return x.result.distance < y.result.distance;
+  });
   return out;
 }
 

@@ -12,8 +12,10 @@ Eigen::Vector3d coreSupportLocal(const geometry::Shape& s, const Eigen::Vector3d
   using geometry::ShapeType;
   switch (s.type) {
     case ShapeType::kNone:
-    case ShapeType::kSphere: return Eigen::Vector3d::Zero();
-    case ShapeType::kCapsule: return Eigen::Vector3d(0, 0, signOf(d.z()) * (0.5 * s.size.z() - s.radius));
+    case ShapeType::kSphere:
+      return Eigen::Vector3d::Zero();
+    case ShapeType::kCapsule:
+      return Eigen::Vector3d(0, 0, signOf(d.z()) * (0.5 * s.size.z() - s.radius));
     case ShapeType::kSsBox: {
       const Eigen::Vector3d h = 0.5 * s.size - Eigen::Vector3d::Constant(s.radius);
       return Eigen::Vector3d(signOf(d.x()) * h.x(), signOf(d.y()) * h.y(), signOf(d.z()) * h.z());

@@ -3,9 +3,8 @@
 /// A frame of the kinematic tree: its place in the tree, its joint, its shape and its
 /// physical and logical attributes.
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "geometry/joint.hpp"
 #include "geometry/pose.hpp"
@@ -39,8 +38,8 @@ struct Frame {
   Shape shape;      ///< kNone when the frame has no geometry
   double mass = 0;  ///< kg, at the frame origin; 0 = massless (robot links, fixed scenery)
   Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);  ///< RGBA in [0,1]
-  unsigned roles = kRoleNone;  ///< Role bit flags
-  bool collides = true;        ///< takes part in collision queries (if it has a shape)
+  unsigned roles = kRoleNone;                                    ///< Role bit flags
+  bool collides = true;  ///< takes part in collision queries (if it has a shape)
 
   bool hasRole(Role r) const { return (roles & r) != 0; }
 };

@@ -2,10 +2,9 @@
 /// @file
 /// Joint types of the kinematic tree and their generalised coordinates.
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace corvid::geometry {
 

@@ -22,11 +22,20 @@ double twistAngle(const Eigen::Quaterniond& r, const Eigen::Vector3d& axis) {
 Eigen::VectorXd fitJoint(const Joint& j, const Pose& T) {
   Eigen::VectorXd q(j.dim());
   switch (j.type) {
-    case JointType::kFixed: break;
-    case JointType::kRevolute: q(0) = twistAngle(T.rot, j.axis); break;
-    case JointType::kPrismatic: q(0) = T.pos.dot(j.axis); break;
-    case JointType::kTransX: q(0) = T.pos.x(); break;
-    case JointType::kPlanar: q << T.pos.x(), T.pos.y(), yawOf(T.rot); break;
+    case JointType::kFixed:
+      break;
+    case JointType::kRevolute:
+      q(0) = twistAngle(T.rot, j.axis);
+      break;
+    case JointType::kPrismatic:
+      q(0) = T.pos.dot(j.axis);
+      break;
+    case JointType::kTransX:
+      q(0) = T.pos.x();
+      break;
+    case JointType::kPlanar:
+      q << T.pos.x(), T.pos.y(), yawOf(T.rot);
+      break;
     case JointType::kFree: {
       Eigen::Quaterniond r = T.rot.normalized();
       q << T.pos, r.w(), r.x(), r.y(), r.z();
@@ -112,7 +121,8 @@ Eigen::VectorXd transferQ(const Scene& from, const Eigen::VectorXd& qFrom, const
   for (const auto& b : to.jointBlocks()) {
     int k = from.findBlock(b.frame, b.generation);
     if (k < 0) continue;
-    q.segment(b.start, b.dim) = qFrom.segment(from.jointBlocks()[static_cast<size_t>(k)].start, b.dim);
+    q.segment(b.start, b.dim) =
+        qFrom.segment(from.jointBlocks()[static_cast<size_t>(k)].start, b.dim);
   }
   return q;
 }

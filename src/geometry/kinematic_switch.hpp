@@ -3,11 +3,10 @@
 /// Kinematic switches: re-parent a frame with a new joint (the seed's staFree, staOn,
 /// dynFree, dynOn and the push joint), keeping its world pose.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/scene.hpp"
 

@@ -30,8 +30,8 @@ int Scene::addFrame(Frame f, const Eigen::VectorXd& q0) {
   if (f.name.empty()) throw std::invalid_argument("a frame needs a name");
   if (byName_.count(f.name)) throw std::invalid_argument("frame '" + f.name + "' exists already");
   if (f.parent < -1 || f.parent >= numFrames())
-    throw std::invalid_argument("frame '" + f.name + "': parent index " +
-                                std::to_string(f.parent) + " is not an existing frame");
+    throw std::invalid_argument("frame '" + f.name + "': parent index " + std::to_string(f.parent) +
+                                " is not an existing frame");
   std::string bad = f.shape.validate();
   if (!bad.empty()) throw std::invalid_argument("frame '" + f.name + "': " + bad);
   if (f.joint.type == JointType::kRevolute || f.joint.type == JointType::kPrismatic) {
@@ -87,13 +87,15 @@ void Scene::setQ0(const Eigen::VectorXd& q) {
 
 Eigen::VectorXd Scene::qLower() const {
   Eigen::VectorXd lo(numQ_);
-  for (const auto& b : blocks_) lo.segment(b.start, b.dim) = frames_[static_cast<size_t>(b.frame)].joint.lower;
+  for (const auto& b : blocks_)
+    lo.segment(b.start, b.dim) = frames_[static_cast<size_t>(b.frame)].joint.lower;
   return lo;
 }
 
 Eigen::VectorXd Scene::qUpper() const {
   Eigen::VectorXd hi(numQ_);
-  for (const auto& b : blocks_) hi.segment(b.start, b.dim) = frames_[static_cast<size_t>(b.frame)].joint.upper;
+  for (const auto& b : blocks_)
+    hi.segment(b.start, b.dim) = frames_[static_cast<size_t>(b.frame)].joint.upper;
   return hi;
 }
 
@@ -152,21 +154,21 @@ void Scene::excludeCollision(int a, int b) {
 
 void Scene::reattach(int i, int parent, const Pose& origin, const Joint& joint, const Pose& post,
                      const Eigen::VectorXd& q0) {
-  if (i < 0 || i >= numFrames()) throw std::invalid_argument("reattach: no frame " + std::to_string(i));
+  if (i < 0 || i >= numFrames())
+    throw std::invalid_argument("reattach: no frame " + std::to_string(i));
   Frame& f = frames_[static_cast<size_t>(i)];
   if (parent < -1 || parent >= numFrames())
     throw std::invalid_argument("reattach '" + f.name + "': invalid parent index");
   if (parent >= 0 && isAncestor(i, parent))
     throw std::invalid_argument("cannot attach '" + f.name + "' to '" +
-                                frames_[static_cast<size_t>(parent)].name +
-                                "': that frame is '" + f.name + "' itself or below it");
+                                frames_[static_cast<size_t>(parent)].name + "': that frame is '" +
+                                f.name + "' itself or below it");
   Joint j = joint;
   if (j.type == JointType::kRevolute || j.type == JointType::kPrismatic) j.axis.normalize();
   normaliseLimits(j);
   if (q0.size() != j.dim())
-    throw std::invalid_argument("reattach '" + f.name + "': joint has " +
-                                std::to_string(j.dim()) + " q entries, got " +
-                                std::to_string(q0.size()));
+    throw std::invalid_argument("reattach '" + f.name + "': joint has " + std::to_string(j.dim()) +
+                                " q entries, got " + std::to_string(q0.size()));
   std::vector<Eigen::VectorXd> values = jointValues();
   values[static_cast<size_t>(i)] = q0;
   f.parent = parent;
@@ -194,7 +196,8 @@ void Scene::rebuild(const std::vector<Eigen::VectorXd>& jointQ0) {
     int d = frames_[i].joint.dim();
     if (d == 0) continue;
     qStart_[i] = numQ_;
-    blocks_.push_back({static_cast<int>(i), frames_[i].joint.type, numQ_, d, frames_[i].joint.generation});
+    blocks_.push_back(
+        {static_cast<int>(i), frames_[i].joint.type, numQ_, d, frames_[i].joint.generation});
     numQ_ += d;
   }
   q0_.resize(numQ_);
@@ -204,8 +207,10 @@ void Scene::rebuild(const std::vector<Eigen::VectorXd>& jointQ0) {
   std::vector<std::vector<int>> children(n);
   std::vector<int> roots;
   for (size_t i = 0; i < n; ++i) {
-    if (frames_[i].parent < 0) roots.push_back(static_cast<int>(i));
-    else children[static_cast<size_t>(frames_[i].parent)].push_back(static_cast<int>(i));
+    if (frames_[i].parent < 0)
+      roots.push_back(static_cast<int>(i));
+    else
+      children[static_cast<size_t>(frames_[i].parent)].push_back(static_cast<int>(i));
   }
   order_.clear();
   std::vector<int> stack(roots.rbegin(), roots.rend());
@@ -220,7 +225,8 @@ void Scene::rebuild(const std::vector<Eigen::VectorXd>& jointQ0) {
   dofs_.assign(n, {});
   for (int f : order_) {
     const Frame& fr = frames_[static_cast<size_t>(f)];
-    std::vector<int> d = fr.parent >= 0 ? dofs_[static_cast<size_t>(fr.parent)] : std::vector<int>();
+    std::vector<int> d =
+        fr.parent >= 0 ? dofs_[static_cast<size_t>(fr.parent)] : std::vector<int>();
     for (int k = 0; k < fr.joint.dim(); ++k) d.push_back(qStart_[static_cast<size_t>(f)] + k);
     std::sort(d.begin(), d.end());
     dofs_[static_cast<size_t>(f)] = std::move(d);

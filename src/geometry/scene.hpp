@@ -4,12 +4,11 @@
 /// layout of the generalised coordinates q that the current set of joints defines.
 /// Algorithms that scribble (forward kinematics, Jacobians, distances) work on a SceneState.
 
+#include <Eigen/Core>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "geometry/frame.hpp"
 
@@ -17,11 +16,11 @@ namespace corvid::geometry {
 
 /// The q entries of one moving joint.
 struct JointBlock {
-  int frame = -1;       ///< the frame carrying the joint
+  int frame = -1;  ///< the frame carrying the joint
   JointType type = JointType::kFixed;
-  int start = 0;        ///< first q index
-  int dim = 0;          ///< number of q entries
-  int generation = 0;   ///< see Joint::generation; (frame, generation) is the joint's identity
+  int start = 0;       ///< first q index
+  int dim = 0;         ///< number of q entries
+  int generation = 0;  ///< see Joint::generation; (frame, generation) is the joint's identity
 };
 
 /// A kinematic scene. Frame indices never change once a frame is added, including across

@@ -37,7 +37,8 @@ void SceneState::setQ(const Eigen::VectorXd& q) {
     Pose out = in;
     const int s = sc.qStart(f);
     switch (fr.joint.type) {
-      case JointType::kFixed: break;
+      case JointType::kFixed:
+        break;
       case JointType::kRevolute: {
         out.rot = in.rot * Eigen::Quaterniond(Eigen::AngleAxisd(q(s), fr.joint.axis));
         DofAxis& a = axes_[static_cast<size_t>(s)];
@@ -61,7 +62,8 @@ void SceneState::setQ(const Eigen::VectorXd& q) {
       case JointType::kPlanar: {
         Eigen::Matrix3d R = in.rot.toRotationMatrix();
         out.pos = in.pos + q(s) * R.col(0) + q(s + 1) * R.col(1);
-        out.rot = in.rot * Eigen::Quaterniond(Eigen::AngleAxisd(q(s + 2), Eigen::Vector3d::UnitZ()));
+        out.rot =
+            in.rot * Eigen::Quaterniond(Eigen::AngleAxisd(q(s + 2), Eigen::Vector3d::UnitZ()));
         axes_[static_cast<size_t>(s)] = {R.col(0), Eigen::Vector3d::Zero(), false};
         axes_[static_cast<size_t>(s + 1)] = {R.col(1), Eigen::Vector3d::Zero(), false};
         axes_[static_cast<size_t>(s + 2)] = {R.col(2), out.pos, true};
@@ -73,13 +75,15 @@ void SceneState::setQ(const Eigen::VectorXd& q) {
         Eigen::Vector4d u = q.segment<4>(s + 3);
         const double norm = u.norm();
         if (!(norm > 1e-9))
-          throw std::invalid_argument("free joint of '" + fr.name + "': quaternion entries are zero");
+          throw std::invalid_argument("free joint of '" + fr.name +
+                                      "': quaternion entries are zero");
         Eigen::Vector4d uHat = u / norm;
         out.rot = in.rot * Eigen::Quaterniond(uHat(0), uHat(1), uHat(2), uHat(3));
         for (int k = 0; k < 3; ++k)
           axes_[static_cast<size_t>(s + k)] = {R.col(k), Eigen::Vector3d::Zero(), false};
         for (int k = 0; k < 4; ++k)
-          axes_[static_cast<size_t>(s + 3 + k)] = {R * quaternionEntryOmega(uHat, norm, k), out.pos, true};
+          axes_[static_cast<size_t>(s + 3 + k)] = {R * quaternionEntryOmega(uHat, norm, k), out.pos,
+                                                   true};
         break;
       }
     }
@@ -159,8 +163,10 @@ Eigen::Vector3d SceneState::relativePosition(int a, int b, Eigen::MatrixXd* J,
     const Eigen::Vector3d pa = pose(a).pos;
     for (int i : scene_->dofsOf(a)) {
       const DofAxis& d = axes_[static_cast<size_t>(i)];
-      if (d.isAngular) J->col(i) -= d.axis.cross(pa - d.point) + d.axis.cross(x);
-      else J->col(i) -= d.axis;
+      if (d.isAngular)
+        J->col(i) -= d.axis.cross(pa - d.point) + d.axis.cross(x);
+      else
+        J->col(i) -= d.axis;
     }
     *J = Ra.transpose() * (*J);
   }

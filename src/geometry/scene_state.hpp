@@ -9,9 +9,8 @@
 /// scene.dofsOf(frame) can be non-zero. Angular Jacobians map qdot to the world-frame
 /// angular velocity omega (dR/dq_i = [omega_i]x R).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/scene.hpp"
 

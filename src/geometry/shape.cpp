@@ -8,12 +8,18 @@ namespace corvid::geometry {
 
 const char* shapeTypeName(ShapeType t) {
   switch (t) {
-    case ShapeType::kNone: return "none";
-    case ShapeType::kSphere: return "sphere";
-    case ShapeType::kCapsule: return "capsule";
-    case ShapeType::kSsBox: return "ssBox";
-    case ShapeType::kCylinder: return "cylinder";
-    case ShapeType::kConvexMesh: return "mesh";
+    case ShapeType::kNone:
+      return "none";
+    case ShapeType::kSphere:
+      return "sphere";
+    case ShapeType::kCapsule:
+      return "capsule";
+    case ShapeType::kSsBox:
+      return "ssBox";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kConvexMesh:
+      return "mesh";
   }
   return "unknown";
 }
@@ -69,9 +75,12 @@ Shape Shape::convexMesh(std::vector<Eigen::Vector3d> verts, double r) {
 Eigen::Vector3d Shape::coreHalfExtents() const {
   switch (type) {
     case ShapeType::kNone:
-    case ShapeType::kSphere: return Eigen::Vector3d::Zero();
-    case ShapeType::kCapsule: return Eigen::Vector3d(0, 0, 0.5 * size.z() - radius);
-    case ShapeType::kSsBox: return 0.5 * size - Eigen::Vector3d::Constant(radius);
+    case ShapeType::kSphere:
+      return Eigen::Vector3d::Zero();
+    case ShapeType::kCapsule:
+      return Eigen::Vector3d(0, 0, 0.5 * size.z() - radius);
+    case ShapeType::kSsBox:
+      return 0.5 * size - Eigen::Vector3d::Constant(radius);
     case ShapeType::kCylinder:
       return Eigen::Vector3d(0.5 * size.x() - radius, 0.5 * size.x() - radius,
                              0.5 * size.z() - radius);
@@ -92,22 +101,27 @@ std::string Shape::validate() const {
     return err.str();
   }
   switch (type) {
-    case ShapeType::kNone: break;
+    case ShapeType::kNone:
+      break;
     case ShapeType::kSphere:
       if (!(radius > 0)) err << "a sphere needs a positive radius";
       break;
     case ShapeType::kCapsule:
-      if (!(radius > 0)) err << "a capsule needs a positive radius";
-      else if (size.z() < 2 * radius) err << "capsule length must be >= 0";
+      if (!(radius > 0))
+        err << "a capsule needs a positive radius";
+      else if (size.z() < 2 * radius)
+        err << "capsule length must be >= 0";
       break;
     case ShapeType::kSsBox:
-      if (!(size.minCoeff() > 0)) err << "ssBox extents must be positive";
+      if (!(size.minCoeff() > 0))
+        err << "ssBox extents must be positive";
       else if (2 * radius > size.minCoeff() + 1e-12)
         err << "ssBox radius " << radius << " exceeds half the smallest extent "
             << 0.5 * size.minCoeff();
       break;
     case ShapeType::kCylinder:
-      if (!(size.x() > 0 && size.z() > 0)) err << "cylinder height and radius must be positive";
+      if (!(size.x() > 0 && size.z() > 0))
+        err << "cylinder height and radius must be positive";
       else if (radius > 0.5 * size.x() + 1e-12 || 2 * radius > size.z() + 1e-12)
         err << "cylinder rounding radius exceeds its radius or half height";
       break;

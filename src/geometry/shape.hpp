@@ -4,11 +4,10 @@
 /// vertices) swept by a sphere of radius `radius`. All shapes are centred on their frame's
 /// origin; capsules and cylinders are aligned with the frame's z axis.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace corvid::geometry {
 

@@ -33,7 +33,8 @@ class Reader {
     throw InputError(at(n), what, code);
   }
 
-  void allowKeys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& what) const {
+  void allowKeys(const YAML::Node& map, const std::set<std::string>& keys,
+                 const std::string& what) const {
     if (!map.IsMap()) fail(map, what + " must be a mapping");
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
@@ -60,10 +61,13 @@ class Reader {
     return n.as<std::string>();
   }
 
-  std::vector<double> numbers(const YAML::Node& n, const std::string& what, size_t minN, size_t maxN) const {
+  std::vector<double> numbers(const YAML::Node& n, const std::string& what, size_t minN,
+                              size_t maxN) const {
     if (!n.IsSequence()) fail(n, what + " must be a list of numbers");
     if (n.size() < minN || n.size() > maxN)
-      fail(n, what + " needs " + (minN == maxN ? std::to_string(minN) : std::to_string(minN) + " to " + std::to_string(maxN)) +
+      fail(n, what + " needs " +
+                  (minN == maxN ? std::to_string(minN)
+                                : std::to_string(minN) + " to " + std::to_string(maxN)) +
                   " numbers, got " + std::to_string(n.size()));
     std::vector<double> v;
     for (const auto& x : n) v.push_back(number(x, what));
@@ -128,13 +132,16 @@ Shape readShape(const Reader& rd, const YAML::Node& m) {
     return s;
   } else if (type == "sphere") {
     double r = radius;
-    if (size) r = rd.numbers(size, "sphere size [r]", 1, 1)[0];
-    else if (!hasRadius) rd.fail(m, "a sphere needs 'size' ([r]) or 'radius'");
+    if (size)
+      r = rd.numbers(size, "sphere size [r]", 1, 1)[0];
+    else if (!hasRadius)
+      rd.fail(m, "a sphere needs 'size' ([r]) or 'radius'");
     s = Shape::sphere(r);
   } else if (type == "ssBox" || type == "box") {
     needSize("[x, y, z, r] full extents and rounding radius, or [x, y, z] with 'radius'");
     auto v = rd.numbers(size, "ssBox size", 3, 4);
-    if (v.size() == 4 && hasRadius) rd.fail(m["radius"], "the radius is given twice (size[3] and radius)");
+    if (v.size() == 4 && hasRadius)
+      rd.fail(m["radius"], "the radius is given twice (size[3] and radius)");
     s = Shape::ssBox(Eigen::Vector3d(v[0], v[1], v[2]), v.size() == 4 ? v[3] : radius);
   } else if (type == "capsule") {
     needSize("[length between cap centres, r]");
@@ -146,7 +153,8 @@ Shape readShape(const Reader& rd, const YAML::Node& m) {
     s = Shape::cylinder(v[0], v[1], radius);
   } else if (type == "mesh") {
     const YAML::Node vs = m["vertices"];
-    if (!vs || !vs.IsSequence() || vs.size() == 0) rd.fail(m, "a mesh needs 'vertices' (a list of [x, y, z])");
+    if (!vs || !vs.IsSequence() || vs.size() == 0)
+      rd.fail(m, "a mesh needs 'vertices' (a list of [x, y, z])");
     std::vector<Eigen::Vector3d> pts;
     for (const auto& v : vs) {
       auto p = rd.numbers(v, "vertex", 3, 3);
@@ -154,7 +162,8 @@ Shape readShape(const Reader& rd, const YAML::Node& m) {
     }
     s = Shape::convexMesh(std::move(pts), radius);
   } else {
-    rd.fail(st, "unknown shape '" + type + "' (expected sphere, capsule, ssBox, cylinder, mesh or none)");
+    rd.fail(st, "unknown shape '" + type +
+                    "' (expected sphere, capsule, ssBox, cylinder, mesh or none)");
   }
   const std::string bad = s.validate();
   if (!bad.empty()) rd.fail(size ? size : m, bad);
@@ -163,10 +172,13 @@ Shape readShape(const Reader& rd, const YAML::Node& m) {
 
 void readRobot(const Reader& rd, const YAML::Node& r, geometry::Scene& scene) {
   rd.allowKeys(r, {"urdf", "pos", "quat", "rpy", "q0", "grippers", "selfCollisionSkip"}, "robot");
-  if (!r["urdf"]) rd.fail(r, "robot needs 'urdf' (path of the URDF file, relative to the scene file)");
+  if (!r["urdf"])
+    rd.fail(r, "robot needs 'urdf' (path of the URDF file, relative to the scene file)");
   const std::string urdf = rd.resolve(rd.text(r["urdf"], "urdf"));
   UrdfRobot robot = addUrdfRobot(scene, urdf, rd.pose(r), -1, rd.at(r["urdf"]));
-  const int skip = r["selfCollisionSkip"] ? static_cast<int>(rd.number(r["selfCollisionSkip"], "selfCollisionSkip")) : 2;
+  const int skip = r["selfCollisionSkip"]
+                       ? static_cast<int>(rd.number(r["selfCollisionSkip"], "selfCollisionSkip"))
+                       : 2;
   excludeNearbyLinks(scene, robot, skip);
   Eigen::VectorXd q = scene.q0();
   if (const YAML::Node q0 = r["q0"]) {
@@ -174,12 +186,14 @@ void readRobot(const Reader& rd, const YAML::Node& r, geometry::Scene& scene) {
     for (const auto& kv : q0) {
       const std::string name = kv.first.as<std::string>();
       auto it = robot.joints.find(name);
-      if (it == robot.joints.end()) rd.fail(kv.first, "robot '" + robot.name + "' has no moving joint '" + name + "'");
+      if (it == robot.joints.end())
+        rd.fail(kv.first, "robot '" + robot.name + "' has no moving joint '" + name + "'");
       const double v = rd.number(kv.second, "joint value");
       const auto& j = scene.frame(it->second).joint;
       if (v < j.lower(0) || v > j.upper(0))
-        rd.fail(kv.second, "value " + std::to_string(v) + " of joint '" + name + "' is outside its limits [" +
-                               std::to_string(j.lower(0)) + ", " + std::to_string(j.upper(0)) + "]");
+        rd.fail(kv.second, "value " + std::to_string(v) + " of joint '" + name +
+                               "' is outside its limits [" + std::to_string(j.lower(0)) + ", " +
+                               std::to_string(j.upper(0)) + "]");
       q(scene.qStart(it->second)) = v;
     }
   }
@@ -188,15 +202,17 @@ void readRobot(const Reader& rd, const YAML::Node& r, geometry::Scene& scene) {
     if (!g.IsSequence()) rd.fail(g, "grippers must be a list of frame names");
     for (const auto& n : g) {
       const int f = scene.find(rd.text(n, "gripper"));
-      if (f < 0) rd.fail(n, "the robot has no frame '" + n.as<std::string>() + "' to use as a gripper");
+      if (f < 0)
+        rd.fail(n, "the robot has no frame '" + n.as<std::string>() + "' to use as a gripper");
       scene.editFrame(f).roles |= geometry::kRoleGripper;
     }
   }
 }
 
 void readFrame(const Reader& rd, const YAML::Node& m, geometry::Scene& scene) {
-  rd.allowKeys(m, {"name", "parent", "pos", "quat", "rpy", "poseIn", "shape", "size", "radius", "vertices",
-                   "mass", "colour", "color", "roles", "collides"},
+  rd.allowKeys(m,
+               {"name", "parent", "pos", "quat", "rpy", "poseIn", "shape", "size", "radius",
+                "vertices", "mass", "colour", "color", "roles", "collides"},
                "frame");
   if (!m["name"]) rd.fail(m, "a frame needs a 'name'");
   Frame f;
@@ -206,7 +222,9 @@ void readFrame(const Reader& rd, const YAML::Node& m, geometry::Scene& scene) {
     const std::string p = rd.text(m["parent"], "parent");
     if (p != "world") {
       f.parent = scene.find(p);
-      if (f.parent < 0) rd.fail(m["parent"], "unknown parent frame '" + p + "' (frames must be declared before their children)");
+      if (f.parent < 0)
+        rd.fail(m["parent"],
+                "unknown parent frame '" + p + "' (frames must be declared before their children)");
     }
   }
   f.origin = rd.pose(m);
@@ -228,7 +246,8 @@ void readFrame(const Reader& rd, const YAML::Node& m, geometry::Scene& scene) {
   }
   if (m["mass"]) {
     f.mass = rd.number(m["mass"], "mass");
-    if (!(f.mass > 0)) rd.fail(m["mass"], "mass must be positive (kg), got " + m["mass"].as<std::string>());
+    if (!(f.mass > 0))
+      rd.fail(m["mass"], "mass must be positive (kg), got " + m["mass"].as<std::string>());
   } else if (f.hasRole(geometry::kRoleObject)) {
     rd.fail(m, "object '" + f.name + "' needs a 'mass' (kg)");
   }
@@ -266,7 +285,9 @@ geometry::Scene parseScene(const std::string& text, const std::string& path) {
   } catch (const YAML::ParserException& e) {
     throw InputError(SourceLocation{path, e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
-  if (!root.IsMap()) throw InputError(SourceLocation{path, 1, 1}, "a scene file is a mapping with 'robot' and 'frames'");
+  if (!root.IsMap())
+    throw InputError(SourceLocation{path, 1, 1},
+                     "a scene file is a mapping with 'robot' and 'frames'");
   rd.allowKeys(root, {"robot", "frames", "excludeCollisions"}, "the scene");
   geometry::Scene scene;
   if (root["robot"]) readRobot(rd, root["robot"], scene);
@@ -288,6 +309,8 @@ geometry::Scene parseScene(const std::string& text, const std::string& path) {
   return scene;
 }
 
-geometry::Scene loadScene(const std::string& path) { return loadSceneFromString(readFile(path), path); }
+geometry::Scene loadScene(const std::string& path) {
+  return loadSceneFromString(readFile(path), path);
+}
 
 }  // namespace corvid::io

@@ -18,8 +18,9 @@ using geometry::Pose;
 using geometry::Shape;
 
 Pose toPose(const urdf::Pose& p) {
-  return Pose(Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
-              Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized());
+  return Pose(
+      Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized());
 }
 
 /// Rounding radius from a collision name "ssbox r=R"; negative when the name says nothing.
@@ -47,8 +48,10 @@ Shape toShape(const urdf::Collision& c, const std::string& link, const SourceLoc
       return Shape::cylinder(cy->length, cy->radius, 0.0);
     }
     default:
-      throw InputError(where, "URDF link '" + link + "': mesh collision geometry is not supported "
-                       "(use sphere, box, cylinder, or the 'capsule' / 'ssbox r=R' names)",
+      throw InputError(where,
+                       "URDF link '" + link +
+                           "': mesh collision geometry is not supported "
+                           "(use sphere, box, cylinder, or the 'capsule' / 'ssbox r=R' names)",
                        ExitCode::kUnsupported);
   }
 }
@@ -62,7 +65,9 @@ UrdfRobot addUrdfRobot(geometry::Scene& scene, const std::string& urdfPath, cons
   std::stringstream ss;
   ss << in.rdbuf();
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(ss.str());
-  if (!model) throw InputError(where, "URDF file '" + urdfPath + "' does not parse (see the urdfdom message above)");
+  if (!model)
+    throw InputError(where,
+                     "URDF file '" + urdfPath + "' does not parse (see the urdfdom message above)");
   UrdfRobot out;
   out.name = model->getName();
   urdf::LinkConstSharedPtr root = model->getRoot();
@@ -88,21 +93,29 @@ UrdfRobot addUrdfRobot(geometry::Scene& scene, const std::string& urdfPath, cons
             case urdf::Joint::CONTINUOUS:
               f.joint.type = JointType::kRevolute;
               break;
-            case urdf::Joint::PRISMATIC: f.joint.type = JointType::kPrismatic; break;
-            case urdf::Joint::FIXED: f.joint.type = JointType::kFixed; break;
+            case urdf::Joint::PRISMATIC:
+              f.joint.type = JointType::kPrismatic;
+              break;
+            case urdf::Joint::FIXED:
+              f.joint.type = JointType::kFixed;
+              break;
             default:
-              throw InputError(where, "URDF joint '" + j->name + "': floating and planar joints are not supported",
-                               ExitCode::kUnsupported);
+              throw InputError(
+                  where,
+                  "URDF joint '" + j->name + "': floating and planar joints are not supported",
+                  ExitCode::kUnsupported);
           }
           f.joint.setUnlimited();
-          if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) && j->limits) {
+          if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) &&
+              j->limits) {
             f.joint.lower(0) = j->limits->lower;
             f.joint.upper(0) = j->limits->upper;
           }
         }
         if (link->visual && link->visual->material)
-          f.colour = Eigen::Vector4d(link->visual->material->color.r, link->visual->material->color.g,
-                                     link->visual->material->color.b, link->visual->material->color.a);
+          f.colour =
+              Eigen::Vector4d(link->visual->material->color.r, link->visual->material->color.g,
+                              link->visual->material->color.b, link->visual->material->color.a);
         int idx;
         try {
           idx = scene.addFrame(f);

@@ -13,9 +13,9 @@ namespace corvid::io {
 
 /// What was added for one robot.
 struct UrdfRobot {
-  std::string name;                    ///< the URDF robot name
-  std::vector<int> frames;             ///< every frame added (links and collision frames)
-  std::map<std::string, int> joints;   ///< URDF joint name -> frame index (moving joints)
+  std::string name;                   ///< the URDF robot name
+  std::vector<int> frames;            ///< every frame added (links and collision frames)
+  std::map<std::string, int> joints;  ///< URDF joint name -> frame index (moving joints)
 };
 
 /// Adds the URDF at `urdfPath` under `parent` (-1 = world) with the root link at `base`.

@@ -55,7 +55,8 @@ TEST(BroadPhase, CandidatesContainEveryPairWithinTheMargin) {
 
 TEST(BroadPhase, AabbOfRotatedSsBoxIsTight) {
   const auto box = geometry::Shape::ssBox(Eigen::Vector3d(0.4, 0.2, 0.1), 0.02);
-  Pose X(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
+  Pose X(Eigen::Vector3d(1, 2, 3),
+         Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
   Aabb b = worldAabb(box, X);
   EXPECT_NEAR(b.lo.x(), 0.9, 1e-12);
   EXPECT_NEAR(b.hi.y(), 2.2, 1e-12);

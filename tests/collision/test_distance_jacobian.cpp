@@ -71,9 +71,12 @@ bool placeAt(SceneState& st, Eigen::VectorXd& q, const Eigen::Vector3d& u, doubl
 
 int coreDim(const Shape& s) {
   switch (s.type) {
-    case geometry::ShapeType::kSphere: return 0;
-    case geometry::ShapeType::kCapsule: return 1;
-    default: return 3;
+    case geometry::ShapeType::kSphere:
+      return 0;
+    case geometry::ShapeType::kCapsule:
+      return 1;
+    default:
+      return 3;
   }
 }
 

@@ -1,8 +1,7 @@
 // Signed distance values against closed forms and against FCL's own distance query.
 
-#include <gtest/gtest.h>
-
 #include <fcl/narrowphase/distance.h>
+#include <gtest/gtest.h>
 
 #include <random>
 
@@ -64,7 +63,8 @@ TEST(DistanceValues, SphereSsBoxClosedForm) {
                                         : Eigen::Vector3d(randomVec(rng, 0.95).cwiseProduct(core));
     Pose Xs(Xb * local, Eigen::Quaterniond::Identity());
     const Eigen::Vector3d pLocal = Xb.inverse() * Xs.pos;
-    const double expected = pointBoxSigned(pLocal, 0.5 * ext - Eigen::Vector3d::Constant(rr)) - rr - rs;
+    const double expected =
+        pointBoxSigned(pLocal, 0.5 * ext - Eigen::Vector3d::Constant(rr)) - rr - rs;
     DistanceResult r = shapeDistance(Shape::sphere(rs), Xs, Shape::ssBox(ext, rr), Xb);
     // Inside the core box the depth comes from EPA, accurate to its tolerance.
     const bool inside = r.coresOverlap;
@@ -77,8 +77,8 @@ TEST(DistanceValues, SphereSsBoxClosedForm) {
 
 /// Closest distance between segments [p1,q1] and [p2,q2] (Ericson, Real-Time Collision
 /// Detection, 5.1.9): an independent closed form for capsule-capsule.
-double segmentSegment(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
-                      const Eigen::Vector3d& q2) {
+double segmentSegment(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                      const Eigen::Vector3d& p2, const Eigen::Vector3d& q2) {
   const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
   const double a = d1.dot(d1), e = d2.dot(d2), f = d2.dot(r);
   const double c = d1.dot(r), b = d1.dot(d2), denom = a * e - b * b;
@@ -99,7 +99,8 @@ TEST(DistanceValues, CapsuleCapsuleClosedForm) {
   const double la = 0.3, ra = 0.03, lb = 0.2, rb = 0.05;
   for (int i = 0; i < 300; ++i) {
     Pose Xa(randomVec(rng, 0.2), randomQuat(rng)), Xb(randomVec(rng, 0.2), randomQuat(rng));
-    const Eigen::Vector3d za = Xa.rot * Eigen::Vector3d::UnitZ(), zb = Xb.rot * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d za = Xa.rot * Eigen::Vector3d::UnitZ(),
+                          zb = Xb.rot * Eigen::Vector3d::UnitZ();
     const double seg = segmentSegment(Xa.pos - 0.5 * la * za, Xa.pos + 0.5 * la * za,
                                       Xb.pos - 0.5 * lb * zb, Xb.pos + 0.5 * lb * zb);
     DistanceResult r = shapeDistance(Shape::capsule(la, ra), Xa, Shape::capsule(lb, rb), Xb);
@@ -112,8 +113,10 @@ TEST(DistanceValues, CapsuleCapsuleClosedForm) {
 std::shared_ptr<fcl::CollisionGeometryd> toFcl(const Shape& s, double& dropped) {
   dropped = 0;
   switch (s.type) {
-    case ShapeType::kSphere: return std::make_shared<fcl::Sphered>(s.radius);
-    case ShapeType::kCapsule: return std::make_shared<fcl::Capsuled>(s.radius, s.size.z() - 2 * s.radius);
+    case ShapeType::kSphere:
+      return std::make_shared<fcl::Sphered>(s.radius);
+    case ShapeType::kCapsule:
+      return std::make_shared<fcl::Capsuled>(s.radius, s.size.z() - 2 * s.radius);
     case ShapeType::kSsBox: {
       dropped = s.radius;
       const Eigen::Vector3d c = s.size - Eigen::Vector3d::Constant(2 * s.radius);
@@ -121,14 +124,16 @@ std::shared_ptr<fcl::CollisionGeometryd> toFcl(const Shape& s, double& dropped) 
     }
     case ShapeType::kCylinder:
       dropped = s.radius;
-      return std::make_shared<fcl::Cylinderd>(0.5 * s.size.x() - s.radius, s.size.z() - 2 * s.radius);
+      return std::make_shared<fcl::Cylinderd>(0.5 * s.size.x() - s.radius,
+                                              s.size.z() - 2 * s.radius);
     case ShapeType::kConvexMesh: {
       dropped = s.radius;
       auto v = std::make_shared<const std::vector<Eigen::Vector3d>>(*s.vertices);
       auto f = std::make_shared<const std::vector<int>>(testing::octahedronFaces());
       return std::make_shared<fcl::Convexd>(v, 8, f);
     }
-    default: return nullptr;
+    default:
+      return nullptr;
   }
 }
 
@@ -229,7 +234,8 @@ TEST(DistanceValues, DegenerateInputsGiveFiniteResults) {
   EXPECT_NEAR(r.distance, -0.1, 1e-9);
   EXPECT_GT(std::abs(r.normal.z()), 1 - 1e-9);
   // Parallel capsules touching along their length.
-  r = shapeDistance(Shape::capsule(0.2, 0.02), Pose(), Shape::capsule(0.2, 0.02), Pose::translation(0.04, 0, 0));
+  r = shapeDistance(Shape::capsule(0.2, 0.02), Pose(), Shape::capsule(0.2, 0.02),
+                    Pose::translation(0.04, 0, 0));
   EXPECT_NEAR(r.distance, 0.0, 1e-12);
   EXPECT_LT((r.normal + Eigen::Vector3d::UnitX()).norm(), 1e-9);
 }

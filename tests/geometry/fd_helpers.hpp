@@ -1,10 +1,9 @@
 #pragma once
 // Central finite differences of scene-state quantities, shared by the geometry tests.
 
+#include <Eigen/Core>
 #include <functional>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "geometry/scene.hpp"
 #include "geometry/scene_state.hpp"
@@ -18,8 +17,9 @@ constexpr double kFdStep = 1e-6;
 constexpr double kFdTol = 1e-7;
 
 /// d value(q) / dq by central differences; value evaluated on `st` after setQ.
-inline Eigen::MatrixXd numericJacobian(SceneState& st, const Eigen::VectorXd& q,
-                                       const std::function<Eigen::VectorXd(const SceneState&)>& value) {
+inline Eigen::MatrixXd numericJacobian(
+    SceneState& st, const Eigen::VectorXd& q,
+    const std::function<Eigen::VectorXd(const SceneState&)>& value) {
   st.setQ(q);
   const Eigen::VectorXd v0 = value(st);
   Eigen::MatrixXd J(v0.size(), q.size());
@@ -48,6 +48,8 @@ inline Eigen::Vector3d randomVec(std::mt19937& rng, double s = 1.0) {
   return Eigen::Vector3d(u(rng), u(rng), u(rng));
 }
 
-inline Pose randomPose(std::mt19937& rng, double s = 0.5) { return Pose(randomVec(rng, s), randomQuat(rng)); }
+inline Pose randomPose(std::mt19937& rng, double s = 0.5) {
+  return Pose(randomVec(rng, s), randomQuat(rng));
+}
 
 }  // namespace corvid::geometry::testing

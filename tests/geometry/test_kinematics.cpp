@@ -66,7 +66,8 @@ void checkAllJacobians(const Scene& sc, const Eigen::VectorXd& q, std::mt19937& 
     st.setQ(q);
 
     st.jacobianPosition(f, local, J);
-    auto Jn = numericJacobian(st, q, [&](const SceneState& s) { return Eigen::VectorXd(s.position(f, local)); });
+    auto Jn = numericJacobian(
+        st, q, [&](const SceneState& s) { return Eigen::VectorXd(s.position(f, local)); });
     EXPECT_LT((J - Jn).lpNorm<Eigen::Infinity>(), kFdTol) << "position\n" << J << "\n--\n" << Jn;
 
     st.jacobianAngular(f, J);
@@ -95,7 +96,8 @@ void checkAllJacobians(const Scene& sc, const Eigen::VectorXd& q, std::mt19937& 
     EXPECT_LT((J - Jn).lpNorm<Eigen::Infinity>(), kFdTol) << "quaternion";
 
     st.jacobianVector(f, v, J);
-    Jn = numericJacobian(st, q, [&](const SceneState& s) { return Eigen::VectorXd(s.rotation(f) * v); });
+    Jn = numericJacobian(st, q,
+                         [&](const SceneState& s) { return Eigen::VectorXd(s.rotation(f) * v); });
     EXPECT_LT((J - Jn).lpNorm<Eigen::Infinity>(), kFdTol) << "vector";
 
     for (int a = 0; a < sc.numFrames(); ++a) {
@@ -147,7 +149,10 @@ TEST(Kinematics, ForwardKinematicsOfSimpleChainIsExact) {
   SceneState st(sc);
   st.setQ(Eigen::Vector2d(M_PI / 2, 0.25));
   EXPECT_NEAR((st.pose(1).pos - Eigen::Vector3d(1, 0.75, 0)).norm(), 0, 1e-14);
-  EXPECT_NEAR((st.rotation(1) - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))).norm(), 0, 1e-14);
+  EXPECT_NEAR(
+      (st.rotation(1) - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())))
+          .norm(),
+      0, 1e-14);
 }
 
 TEST(Kinematics, FreeJointQuaternionIsNormalised) {
@@ -161,7 +166,8 @@ TEST(Kinematics, FreeJointQuaternionIsNormalised) {
   q << 1, 2, 3, 2, 0, 0, 2;  // 90 degrees about z, scaled by 2*sqrt(2)
   st.setQ(q);
   EXPECT_NEAR(st.pose(0).rot.norm(), 1.0, 1e-15);
-  EXPECT_NEAR((st.rotation(0) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0, 1e-14);
+  EXPECT_NEAR((st.rotation(0) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0,
+              1e-14);
   Eigen::MatrixXd J;
   st.jacobianAngular(0, J);
   // Moving along the quaternion itself does not rotate.

@@ -24,9 +24,11 @@ TEST(SceneModel, RejectsBadFrames) {
   EXPECT_THROW(sc.addFrame(makeFrame("a", -1, JointType::kFixed)), std::invalid_argument);
   EXPECT_THROW(sc.addFrame(makeFrame("b", 5, JointType::kFixed)), std::invalid_argument);
   EXPECT_THROW(sc.addFrame(makeFrame("", -1, JointType::kFixed)), std::invalid_argument);
-  EXPECT_THROW(sc.addFrame(makeFrame("c", -1, JointType::kFixed, Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.06))),
+  EXPECT_THROW(sc.addFrame(makeFrame("c", -1, JointType::kFixed,
+                                     Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.06))),
                std::invalid_argument);
-  EXPECT_THROW(sc.addFrame(makeFrame("d", -1, JointType::kPlanar), Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  EXPECT_THROW(sc.addFrame(makeFrame("d", -1, JointType::kPlanar), Eigen::VectorXd::Zero(2)),
+               std::invalid_argument);
   EXPECT_THROW(sc.index("zzz"), std::out_of_range);
   EXPECT_EQ(sc.find("zzz"), -1);
 }
@@ -64,15 +66,16 @@ TEST(SceneModel, RigidBodiesAndCollisionPairs) {
   int tip = sc.addFrame(makeFrame("tip", stick, JointType::kFixed, box));
   int ball = sc.addFrame(makeFrame("ball", -1, JointType::kFixed, Shape::sphere(0.03)));
   EXPECT_EQ(sc.bodyRoot(tip), stick);
-  EXPECT_FALSE(sc.collisionPairActive(stick, tip));     // same rigid body
-  EXPECT_FALSE(sc.collisionPairActive(link1, link2));   // attached bodies
+  EXPECT_FALSE(sc.collisionPairActive(stick, tip));    // same rigid body
+  EXPECT_FALSE(sc.collisionPairActive(link1, link2));  // attached bodies
   EXPECT_TRUE(sc.collisionPairActive(link1, link3));
   EXPECT_TRUE(sc.collisionPairActive(tip, ball));
   EXPECT_TRUE(sc.collisionPairActive(link3, tip));
   sc.excludeCollision(link1, link3);
   EXPECT_FALSE(sc.collisionPairActive(link3, link1));
   // Grasping the stick with link3 makes stick and tip a body attached to link3.
-  KinematicSwitch grasp{"stick", "link3", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {}, {}, {}};
+  KinematicSwitch grasp{"stick", "link3", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {},
+                        {},      {}};
   Configuration c = applySwitch(sc, sc.q0(), grasp);
   EXPECT_FALSE(c.scene.collisionPairActive(link3, tip));
   EXPECT_TRUE(c.scene.collisionPairActive(link2, tip));

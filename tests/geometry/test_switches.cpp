@@ -44,7 +44,8 @@ Scene armAndBox() {
   sc.addFrame(t);
   Frame b;
   b.name = "box";
-  b.origin = Pose(Eigen::Vector3d(0.7, 0.1, 0.45), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ())));
+  b.origin = Pose(Eigen::Vector3d(0.7, 0.1, 0.45),
+                  Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ())));
   b.shape = Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.01);
   b.mass = 0.2;
   b.roles = kRoleObject;
@@ -91,7 +92,8 @@ TEST(Switches, JacobiansAfterSwitchesMatchFiniteDifferences) {
   Scene sc = armAndBox();
   std::mt19937 rng(7);
   // Grasp (free joint on the gripper), then place (planar on the table), then a free flight.
-  KinematicSwitch grasp{"box", "gripper", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {}, {}, {}};
+  KinematicSwitch grasp{"box", "gripper", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {},
+                        {},    {}};
   Configuration c1 = applySwitch(sc, sc.q0(), grasp);
   for (int trial = 0; trial < 3; ++trial) {
     Eigen::VectorXd q = c1.q;
@@ -103,12 +105,14 @@ TEST(Switches, JacobiansAfterSwitchesMatchFiniteDifferences) {
     const Eigen::Vector3d local(0.05, -0.02, 0.03);
     st.setQ(q);
     st.jacobianPosition(box, local, J);
-    auto Jn = numericJacobian(st, q, [&](const SceneState& s) { return Eigen::VectorXd(s.position(box, local)); });
+    auto Jn = numericJacobian(
+        st, q, [&](const SceneState& s) { return Eigen::VectorXd(s.position(box, local)); });
     EXPECT_LT((J - Jn).lpNorm<Eigen::Infinity>(), kFdTol);
     // The arm joints move the grasped box.
     EXPECT_GT(J.col(0).norm(), 0.1);
   }
-  KinematicSwitch place{"box", "table", JointType::kPlanar, Eigen::Vector3d::UnitZ(), {}, {}, {}, {}};
+  KinematicSwitch place{"box", "table", JointType::kPlanar, Eigen::Vector3d::UnitZ(), {}, {},
+                        {},    {}};
   Configuration c2 = applySwitch(c1.scene, c1.q, place);
   const int box = c2.scene.index("box");
   EXPECT_EQ(c2.scene.frame(box).joint.generation, 2);
@@ -149,7 +153,8 @@ TEST(Switches, PrescribedOriginFitsTheJoint) {
 
 TEST(Switches, TransferQLinksTheSameJointAcrossConfigurations) {
   Scene sc = armAndBox();
-  KinematicSwitch grasp{"box", "gripper", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {}, {}, {}};
+  KinematicSwitch grasp{"box", "gripper", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {},
+                        {},    {}};
   KinematicSwitch fly{"box", "world", JointType::kFree, Eigen::Vector3d::UnitZ(), {}, {}, {}, {}};
   Configuration c1 = applySwitch(sc, sc.q0(), grasp);
   Configuration c2 = applySwitches(sc, sc.q0(), {grasp, fly});
@@ -157,7 +162,7 @@ TEST(Switches, TransferQLinksTheSameJointAcrossConfigurations) {
   q1(0) = 1.234;
   q1(3) = 0.5;
   Eigen::VectorXd q2 = transferQ(c1.scene, q1, c2.scene, c2.q);
-  EXPECT_EQ(q2(0), 1.234);            // arm joint exists in both
+  EXPECT_EQ(q2(0), 1.234);              // arm joint exists in both
   EXPECT_EQ(q2.tail(7), c2.q.tail(7));  // the box's generation-2 joint is new: from fill
 }
 

@@ -20,7 +20,8 @@ class PuzzleScenes : public ::testing::TestWithParam<Puzzle> {};
 
 TEST_P(PuzzleScenes, LoadsWithoutPenetration) {
   const Puzzle& p = GetParam();
-  const std::string path = std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p" + std::to_string(p.number) + "/scene.yaml";
+  const std::string path = std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p" +
+                           std::to_string(p.number) + "/scene.yaml";
   geometry::Scene sc = loadScene(path);
   EXPECT_EQ(sc.numQ(), 14);
   EXPECT_GE(sc.find("gripperR"), 0);
@@ -51,7 +52,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Puzzle{3, {"table", "redBall", "stick1", "wall1", "wall1ledge"}, 4},
                       Puzzle{4, {"table", "blueBall", "stick", "bucket"}, 2},
                       Puzzle{5, {"table", "blueBall", "box", "bucket"}, 2},
-                      Puzzle{6, {"table", "redBall", "stick", "stickTip", "stick2", "stickTip2"}, 5}),
+                      Puzzle{
+                          6, {"table", "redBall", "stick", "stickTip", "stick2", "stickTip2"}, 5}),
     [](const ::testing::TestParamInfo<Puzzle>& i) { return "p" + std::to_string(i.param.number); });
 
 }  // namespace

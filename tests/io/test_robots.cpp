@@ -60,7 +60,9 @@ TEST(Robots, StartPostureGrippersAreWhereRss18SaysAndMirrored) {
   // Reach: about 1 m from shoulder to gripper when stretched (q = 0 except a straight elbow).
   geometry::SceneState straight(sc);
   straight.setQ(Eigen::VectorXd::Zero(14));
-  const double reach = (straight.pose(sc.index("gripperR")).pos - straight.pose(sc.index("right_upper_shoulder")).pos).norm();
+  const double reach = (straight.pose(sc.index("gripperR")).pos -
+                        straight.pose(sc.index("right_upper_shoulder")).pos)
+                           .norm();
   EXPECT_GT(reach, 0.9);
   EXPECT_LT(reach, 1.3);
   // No self-collision at the start posture.
@@ -68,7 +70,8 @@ TEST(Robots, StartPostureGrippersAreWhereRss18SaysAndMirrored) {
 }
 
 TEST(Robots, SingleArmLoads) {
-  geometry::Scene sc = loadSceneFromString("robot:\n  urdf: arm7.urdf\n  grippers: [gripper]\n", kRobots + "inline.yaml");
+  geometry::Scene sc = loadSceneFromString("robot:\n  urdf: arm7.urdf\n  grippers: [gripper]\n",
+                                           kRobots + "inline.yaml");
   EXPECT_EQ(sc.numQ(), 7);
   geometry::SceneState st(sc);
   // At q = 0 the arm stretches forward: about 1 m from the mount to the gripper.

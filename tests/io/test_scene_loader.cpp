@@ -85,13 +85,19 @@ TEST(SceneLoader, ReadsShapesPosesRolesAndParents) {
 TEST(SceneLoader, ErrorsNameTheFileAndLine) {
   expectError("frames:\n  - name: a\n    parent: nowhere\n", 3, "unknown parent frame 'nowhere'");
   expectError("frames:\n  - name: a\n    shape: ssBox\n    pos: [0, 0, 0]\n", 2, "needs 'size'");
-  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    mass: -1\n", 5, "mass must be positive");
-  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    mass: 0\n", 5, "mass must be positive");
-  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    roles: [object]\n", 2, "needs a 'mass'");
-  expectError("frames:\n  - name: a\n    shape: ssBox\n    size: [0.1, 0.1]\n", 4, "ssBox size needs 3 to 4 numbers");
-  expectError("frames:\n  - name: a\n    shape: ssBox\n    size: [0.1, 0.1, 0.1, 0.2]\n", 4, "exceeds half");
+  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    mass: -1\n", 5,
+              "mass must be positive");
+  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    mass: 0\n", 5,
+              "mass must be positive");
+  expectError("frames:\n  - name: a\n    shape: sphere\n    size: [0.1]\n    roles: [object]\n", 2,
+              "needs a 'mass'");
+  expectError("frames:\n  - name: a\n    shape: ssBox\n    size: [0.1, 0.1]\n", 4,
+              "ssBox size needs 3 to 4 numbers");
+  expectError("frames:\n  - name: a\n    shape: ssBox\n    size: [0.1, 0.1, 0.1, 0.2]\n", 4,
+              "exceeds half");
   expectError("frames:\n  - name: a\n    shape: blob\n", 3, "unknown shape 'blob'");
-  expectError("frames:\n  - name: a\n    colour: [1, 0, 0]\n    sise: [1]\n", 4, "unknown key 'sise'");
+  expectError("frames:\n  - name: a\n    colour: [1, 0, 0]\n    sise: [1]\n", 4,
+              "unknown key 'sise'");
   expectError("frames:\n  - name: a\n  - name: a\n", 3, "exists already");
   expectError("frames:\n  - name: a\n    pos: [0, 0, x]\n", 3, "must be a number");
   expectError("frames: [\n  - name\n", 2, "");
@@ -100,8 +106,10 @@ TEST(SceneLoader, ErrorsNameTheFileAndLine) {
   expectError("robot:\n  urdf: broken.urdf\n", 2, "does not parse");
   expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  q0: {arm_e1: 3.0}\n", 3,
               "outside its limits [-0.050000, 2.618000]");
-  expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  q0: {elbow: 0.1}\n", 3, "no moving joint 'elbow'");
-  expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  grippers: [hand]\n", 3, "no frame 'hand'");
+  expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  q0: {elbow: 0.1}\n", 3,
+              "no moving joint 'elbow'");
+  expectError("robot:\n  urdf: ../../problems/robots/arm7.urdf\n  grippers: [hand]\n", 3,
+              "no frame 'hand'");
   expectError("excludeCollisions:\n  - [a, b]\n", 2, "unknown frame 'a'");
   expectError("frames:\n  - name: a\n    collides: maybe\n", 3, "bad conversion");
 }

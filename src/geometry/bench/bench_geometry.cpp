@@ -35,7 +35,8 @@ std::vector<Eigen::VectorXd> randomConfigurations(const geometry::Scene& sc, int
 
 /// setQ (FK of all frames) plus position and angular Jacobians of every frame.
 void BM_FkJacobian_TwoArm(benchmark::State& state) {
-  const geometry::Scene sc = io::loadSceneFromString(kTwoArm, std::string(CORVID_SOURCE_DIR) + "/problems/robots/inline.yaml");
+  const geometry::Scene sc = io::loadSceneFromString(
+      kTwoArm, std::string(CORVID_SOURCE_DIR) + "/problems/robots/inline.yaml");
   geometry::SceneState st(sc);
   const auto qs = randomConfigurations(sc, 64);
   std::vector<Eigen::MatrixXd> Jp, Ja;
@@ -70,8 +71,8 @@ void BM_Distance_ssBox_ssBox(benchmark::State& state) {
     Eigen::Quaterniond ra(n(rng), n(rng), n(rng), n(rng)), rb(n(rng), n(rng), n(rng), n(rng));
     ra.normalize();
     rb.normalize();
-    q << 0, 0, 0, ra.w(), ra.x(), ra.y(), ra.z(), 0.12 * n(rng), 0.12 * n(rng), 0.12 * n(rng), rb.w(), rb.x(),
-        rb.y(), rb.z();
+    q << 0, 0, 0, ra.w(), ra.x(), ra.y(), ra.z(), 0.12 * n(rng), 0.12 * n(rng), 0.12 * n(rng),
+        rb.w(), rb.x(), rb.y(), rb.z();
     qs.push_back(q);
   }
   Eigen::MatrixXd J;
@@ -84,7 +85,8 @@ void BM_Distance_ssBox_ssBox(benchmark::State& state) {
     penetrating += r.distance < 0;
     benchmark::DoNotOptimize(J.data());
   }
-  state.counters["penetrating_fraction"] = static_cast<double>(penetrating) / static_cast<double>(state.iterations());
+  state.counters["penetrating_fraction"] =
+      static_cast<double>(penetrating) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Distance_ssBox_ssBox);
 
