@@ -90,7 +90,21 @@ PlanResult BuiltinPlanner::solve(const PlanningInput& input, const Limits& limit
     std::unique_ptr<Heuristic> h;
     if (search_.name != "bfs") h = makeHeuristic(search_.heuristic("h"), task);
 
+    // Every plan is replayed before it is reported: a wrong plan is worse than none.
+    auto check = [&](const std::vector<task::OperatorId>& steps) {
+      std::vector<Word> s(task.numWords()), next(task.numWords());
+      task.initialState(s.data());
+      for (size_t i = 0; i < steps.size(); ++i) {
+        if (!task.applicable(s.data(), steps[i]))
+          throw std::logic_error("search produced an inapplicable step " +
+                                 std::to_string(i + 1) + " " + gt.operators[steps[i]].str());
+        task.apply(s.data(), steps[i], next.data());
+        s.swap(next);
+      }
+      if (!task.isGoal(s.data())) throw std::logic_error("search produced a plan missing the goal");
+    };
     auto record = [&](const SearchOutcome& o) {
+      check(o.plan);
       Plan p;
       p.steps = o.plan;
       for (auto op : o.plan) p.cost += gt.operators[op].cost;

@@ -105,7 +105,8 @@ const std::pair<const char*, const char*> kAllTasks[] = {
 };
 
 TEST(IpcSample, SatisficingPlansValidateAndNeverBeatTheOptimum) {
-  for (const char* spec : {"lazy-gbfs(ff(cost=one),preferred=true)", "eager-gbfs(ff,preferred=true)"})
+  for (const char* spec :
+       {"lazy-gbfs(ff(cost=one),preferred=true)", "eager-gbfs(ff(cost=one),preferred=true)"})
     for (const auto& [d, p] : kAllTasks) {
       SampleTask t = testing::sampleTask(d, p);
       const auto& gt = testing::grounded(t);
