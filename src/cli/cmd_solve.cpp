@@ -8,6 +8,7 @@
 #include "common/args.hpp"
 #include "common/diagnostics.hpp"
 #include "common/exit_codes.hpp"
+#include "lgp/fixed_skeleton.hpp"
 #include "lgp/lgp_task.hpp"
 #include "lgp/mbts.hpp"
 #include "lgp/results.hpp"
@@ -26,6 +27,7 @@ namespace fs = std::filesystem;
 int run(int argc, char** argv) {
   using namespace corvid;
   std::string first, second, scenePath, outDir, planner = "mbts", parallel = "processes";
+  std::string skeletonText;
   std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
   double timeLimit = 60, boundTimeLimit = 10, phaseDuration = 0.5;
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
@@ -55,6 +57,9 @@ int run(int argc, char** argv) {
               "which is not thread-safe) or threads",
               {"processes", "threads"});
   args.option("domains-dir", &domainsDir, "where domains/physical.pddl lives (short form)");
+  args.option("skeleton", &skeletonText,
+              "evaluate this skeleton at P1-P3 instead of searching, e.g. \"(grasp gripperR "
+              "stick) (push stickTip redBall table) (grasp gripperL redBall)\"");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
   args.flag("quiet", &quiet, "no progress on stderr");
@@ -124,7 +129,21 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "solution %d at %.2fs: cost %.4g  %s\n", k + 1, r.solutions[k].time,
                    r.solutions[k].cost, lgp::skeletonText(r.solutions[k].skeleton).c_str());
   };
-  lgp::SearchResult result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);
+  lgp::SearchResult result;
+  if (!skeletonText.empty()) {
+    auto ops = lgp::parseSkeleton(lgpTask, skeletonText);
+    bool goal = false;
+    result = lgp::evaluateSkeleton(lgpTask, evaluator, ops, so.seed, timeLimit, &goal);
+    if (!goal) std::fprintf(stderr, "note: the skeleton does not reach the goal symbolically\n");
+    for (const auto& rec : result.records)
+      std::fprintf(stderr, "P%d %s cost %.4g violation %.3g/%.3g, %d iterations, %.3f s (%s)\n",
+                   rec.level, rec.feasible ? "feasible" : "INFEASIBLE", rec.cost,
+                   rec.eqViolation, rec.ineqViolation, rec.iterations, rec.seconds,
+                   rec.status.c_str());
+    if (!result.solutions.empty()) onSolution(result, 0);
+  } else {
+    result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);
+  }
   lgp::writeSummary(outDir, result, info, true);
 
   std::printf("status %s, %zu solution(s), %lld nodes, bounds P1 %lld P2 %lld P3 %lld, %.2f s\n",

@@ -5,11 +5,13 @@
 #include <string>
 
 #include "common/diagnostics.hpp"
+#include "lgp/fixed_skeleton.hpp"
 #include "lgp/geometric_predicates.hpp"
 #include "lgp/lgp_task.hpp"
 #include "lgp/symbolic_state.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
+#include "puzzle_skeletons.hpp"
 
 namespace corvid::lgp {
 namespace {
@@ -145,6 +147,32 @@ TEST(Translate, AllSixPuzzlesGround) {
     EXPECT_GT(t.symbolic.numOperators(), 10) << i;
     EXPECT_EQ(t.steps.size(), t.symbolic.operators.size());
     EXPECT_FALSE(isGoal(t.symbolic, initialState(t.symbolic))) << i;
+  }
+}
+
+TEST(Translate, PuzzleSkeletonsReachTheirGoalsSymbolically) {
+  pddl::Domain d = pddl::parseDomainFile(kDomain);
+  for (const auto& ps : testing::puzzleSkeletons()) {
+    std::string dir = std::string(CORVID_SOURCE_DIR) + "/problems/" + ps.dir;
+    pddl::Problem p = pddl::parseProblemFile(dir + "/problem.pddl", d);
+    LgpTask t = translateLgpTask(d, p, translators::groundTask(d, p), TranslateOptions{});
+    std::vector<task::OperatorId> ops = parseSkeleton(t, ps.skeleton);
+    SymbolicState s = initialState(t.symbolic);
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+      EXPECT_FALSE(isGoal(t.symbolic, s)) << ps.dir << " reaches the goal early";
+      s = successor(t.symbolic, s, ops[k]);
+    }
+    EXPECT_TRUE(isGoal(t.symbolic, s)) << ps.dir;
+  }
+  // A step that is not applicable is reported with its position.
+  pddl::Problem p1 = pddl::parseProblemFile(problemPath(1), d);
+  LgpTask t1 = translateLgpTask(d, p1, translators::groundTask(d, p1), TranslateOptions{});
+  try {
+    parseSkeleton(t1, "(grasp gripperR stick) (grasp gripperR redBall)");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--skeleton:1:24"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not applicable"), std::string::npos) << e.what();
   }
 }
 

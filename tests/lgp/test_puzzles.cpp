@@ -1,0 +1,88 @@
+// Puzzles end to end on the real path optimisation: each hand-written skeleton is feasible at
+// P3 and its trajectory passes verify; the search finds a verified solution within the CI
+// budget. These solves take seconds to minutes, so they run when CORVID_PUZZLE_TESTS=1.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "io/scene_loader.hpp"
+#include "lgp/fixed_skeleton.hpp"
+#include "lgp/mbts.hpp"
+#include "lgp/pathopt_evaluator.hpp"
+#include "lgp/verify.hpp"
+#include "puzzle_skeletons.hpp"
+#include "translators/load.hpp"
+#include "translators/pddl/parser.hpp"
+
+namespace corvid::lgp {
+namespace {
+
+struct Loaded {
+  geometry::Scene scene;
+  LgpTask task;
+};
+
+Loaded load(const std::string& dir) {
+  std::string root = std::string(CORVID_SOURCE_DIR) + "/problems/" + dir;
+  pddl::Domain d = pddl::parseDomainFile(std::string(CORVID_SOURCE_DIR) + "/domains/physical.pddl");
+  pddl::Problem p = pddl::parseProblemFile(root + "/problem.pddl", d);
+  Loaded l;
+  l.scene = io::loadScene(root + "/scene.yaml");
+  TranslateOptions o;
+  for (const auto& f : l.scene.frames()) o.sceneFrames.push_back(f.name);
+  l.task = translateLgpTask(d, p, translators::groundTask(d, p), o);
+  return l;
+}
+
+bool enabled() {
+  const char* v = std::getenv("CORVID_PUZZLE_TESTS");
+  return v && std::string(v) == "1";
+}
+
+void expectVerified(const Trajectory& t, const std::string& what) {
+  for (const auto& c : verifyTrajectory(t, VerifyTolerances{}))
+    EXPECT_TRUE(c.ok()) << what << ": " << c.name << " worst " << c.worst << " " << c.where;
+}
+
+class Puzzle : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
+  if (!enabled()) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
+  const auto& ps = testing::puzzleSkeletons()[GetParam()];
+  Loaded l = load(ps.dir);
+  PathoptEvaluator ev(l.scene, l.task, pathopt::PathOptions{});
+  SearchResult r = evaluateSkeleton(l.task, ev, parseSkeleton(l.task, ps.skeleton), 1, 60);
+  for (const auto& rec : r.records)
+    std::printf("%s P%d %s cost %.4g %.2fs %s\n", ps.dir.c_str(), rec.level,
+                rec.feasible ? "feasible" : "infeasible", rec.cost, rec.seconds, rec.status.c_str());
+  ASSERT_EQ(r.solutions.size(), 1u) << ps.dir << ": " << ps.skeleton;
+  ASSERT_TRUE(r.solutions[0].trajectory);
+  expectVerified(*r.solutions[0].trajectory, ps.dir);
+}
+
+TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
+  if (!enabled()) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
+  const auto& ps = testing::puzzleSkeletons()[GetParam()];
+  Loaded l = load(ps.dir);
+  PathoptEvaluator ev(l.scene, l.task, pathopt::PathOptions{});
+  SearchOptions o;
+  o.timeLimit = 25;
+  o.solutions = 1;
+  o.processes = true;
+  SearchResult r = solveMbts(l.task, ev, o);
+  ASSERT_GE(r.solutions.size(), 1u) << ps.dir << " unsolved: " << searchStatusName(r.status);
+  ASSERT_TRUE(r.solutions[0].trajectory);
+  expectVerified(*r.solutions[0].trajectory, ps.dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Puzzle,
+                         ::testing::Range<std::size_t>(0, testing::puzzleSkeletons().size()),
+                         [](const ::testing::TestParamInfo<std::size_t>& i) {
+                           std::string n = testing::puzzleSkeletons()[i.param].dir;
+                           for (auto& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace corvid::lgp
