@@ -11,7 +11,7 @@ namespace corvid::collision {
 namespace {
 
 bool gjkSeparated(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt,
-                  CoreDistance& out, Eigen::Vector3d& lastV);
+                  CoreDistance& out, Eigen::Vector3d& lastV, bool polish);
 
 struct Vertex {
   Eigen::Vector3d w, a, b;  ///< w = a - b, a on core A, b on core B
@@ -147,7 +147,7 @@ bool penetration(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt
     moved.pos += t;
     CoreDistance c;
     Eigen::Vector3d lastV;
-    if (!gjkSeparated(moved, b, opt, c, lastV)) {
+    if (!gjkSeparated(moved, b, opt, c, lastV, false)) {
       delta *= 10;
       continue;
     }
@@ -169,45 +169,68 @@ bool penetration(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt
   return true;
 }
 
-/// The point of a cylinder core (placed) closest to the world point p.
-Eigen::Vector3d closestOnCylinderCore(const PlacedCore& c, const Eigen::Vector3d& p) {
+/// The point of an analytic core (point, segment, box, cylinder) closest to the world point
+/// p; false for convex meshes.
+bool closestOnCore(const PlacedCore& c, const Eigen::Vector3d& p, Eigen::Vector3d& out) {
   const geometry::Shape& s = *c.shape;
-  const double R = 0.5 * s.size.x() - s.radius, hz = 0.5 * s.size.z() - s.radius;
   Eigen::Vector3d l = c.rot.transpose() * (p - c.pos);
-  const double rho = std::hypot(l.x(), l.y());
-  if (rho > R) {
-    l.x() *= R / rho;
-    l.y() *= R / rho;
+  const Eigen::Vector3d h = s.coreHalfExtents();
+  switch (s.type) {
+    case geometry::ShapeType::kSphere:
+      l.setZero();
+      break;
+    case geometry::ShapeType::kCapsule:
+      l.x() = l.y() = 0;
+      l.z() = std::clamp(l.z(), -h.z(), h.z());
+      break;
+    case geometry::ShapeType::kSsBox:
+      l = l.cwiseMax(-h).cwiseMin(h);
+      break;
+    case geometry::ShapeType::kCylinder: {
+      const double rho = std::hypot(l.x(), l.y());
+      if (rho > h.x()) {
+        l.x() *= h.x() / rho;
+        l.y() *= h.x() / rho;
+      }
+      l.z() = std::clamp(l.z(), -h.z(), h.z());
+      break;
+    }
+    default:
+      return false;
   }
-  l.z() = std::clamp(l.z(), -hz, hz);
-  return c.pos + c.rot * l;
+  out = c.pos + c.rot * l;
+  return true;
 }
 
 /// GJK's witness points on curved cores come from barycentric coordinates of a nearly
-/// degenerate final simplex and can be off tangentially; the distance itself is accurate.
-/// Alternating projections onto the cylinder core (closed form) restore exact witness points,
-/// which the Jacobian needs.
+/// degenerate final simplex and can be off tangentially (the distance itself is accurate),
+/// which tilts the normal. When a cylinder is involved, alternating projections between the
+/// analytic cores (each step can only shorten pointA - pointB) restore the closest pair.
 void polishCylinderWitnesses(const PlacedCore& a, const PlacedCore& b, CoreDistance& out) {
-  const bool ca = a.shape->type == geometry::ShapeType::kCylinder;
-  const bool cb = b.shape->type == geometry::ShapeType::kCylinder;
-  if (!ca && !cb) return;
-  for (int k = 0; k < 4; ++k) {
-    if (ca) out.pointA = closestOnCylinderCore(a, out.pointB);
-    if (cb) out.pointB = closestOnCylinderCore(b, out.pointA);
-    if (!(ca && cb)) break;
+  if (a.shape->type != geometry::ShapeType::kCylinder &&
+      b.shape->type != geometry::ShapeType::kCylinder)
+    return;
+  Eigen::Vector3d pa = out.pointA, pb = out.pointB, q;
+  double len = (pa - pb).norm();
+  for (int k = 0; k < 64; ++k) {
+    const double before = len;
+    if (closestOnCore(a, pb, q)) pa = q;
+    if (closestOnCore(b, pa, q)) pb = q;
+    len = (pa - pb).norm();
+    if (!(before - len > 1e-15 * (1 + before))) break;
   }
-  const Eigen::Vector3d d = out.pointA - out.pointB;
-  const double len = d.norm();
   if (len > 0 && len <= out.distance * (1 + 1e-9) + 1e-15) {
+    out.pointA = pa;
+    out.pointB = pb;
     out.distance = len;
-    out.normal = d / len;
+    out.normal = (pa - pb) / len;
   }
 }
 
 /// GJK proper: false when the cores overlap (or touch within the tolerance); otherwise the
 /// closest points in `out`. `lastV` is the last search vector either way.
 bool gjkSeparated(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt,
-                  CoreDistance& out, Eigen::Vector3d& lastV) {
+                  CoreDistance& out, Eigen::Vector3d& lastV, bool polish) {
   Simplex s;
   Eigen::Vector3d v = a.pos - b.pos;
   if (v.squaredNorm() < 1e-30) v = Eigen::Vector3d::UnitX();
@@ -258,7 +281,7 @@ bool gjkSeparated(const PlacedCore& a, const PlacedCore& b, const GjkOptions& op
   }
   out.distance = v.norm();
   out.normal = v / out.distance;
-  polishCylinderWitnesses(a, b, out);
+  if (polish) polishCylinderWitnesses(a, b, out);
   return true;
 }
 
@@ -267,7 +290,7 @@ bool gjkSeparated(const PlacedCore& a, const PlacedCore& b, const GjkOptions& op
 CoreDistance coreDistance(const PlacedCore& a, const PlacedCore& b, const GjkOptions& opt) {
   CoreDistance out;
   Eigen::Vector3d v;
-  if (gjkSeparated(a, b, opt, out, v)) return out;
+  if (gjkSeparated(a, b, opt, out, v, true)) return out;
   const int it = out.iterations;
   if (penetration(a, b, opt, out)) {
     out.iterations = it;

@@ -135,11 +135,11 @@ TEST(DistanceJacobian, EveryShapePairAtSeparationTouchingAndPenetration) {
           // Polytope and segment cores: GJK is exact up to round-off (~1e-15), so the FD error
           // is truncation (~h^2) plus 1e-15/h: 1e-7 is a wide margin. Curved cores (cylinder):
           // distance noise ~1e-12 (1e-6 after dividing by h) plus the O(h * curvature) error of
-          // central differences where the closest feature changes (cap to rim): 5e-5 (observed
-          // up to 1.2e-5). Overlapping cores: the depth comes from EPA's basin refined by GJK;
+          // central differences where the closest feature changes (cap to rim): 2e-5 (observed
+          // up to 4e-6). Overlapping cores: the depth comes from EPA's basin refined by GJK;
           // polytopes 1e-6; curved cores only ~2e-3 (EPA approximates the cylinder by a
           // polytope and the refinement keeps that basin) - a documented weakness.
-          double tol = curved(A) || curved(B) ? 5e-5 : 1e-7;
+          double tol = curved(A) || curved(B) ? 2e-5 : 1e-7;
           if (r.coresOverlap) tol = curved(A) || curved(B) ? 5e-3 : 1e-6;
           EXPECT_LT((J - Jn).lpNorm<Eigen::Infinity>(), tol) << "J  " << J << "\nJn " << Jn;
           EXPECT_GT(J.norm(), 0.1);
