@@ -1,5 +1,6 @@
 corvid_add_test(test_lgp_mbts SOURCES test_mbts.cpp LIBS corvid_lgp)
 corvid_add_test(test_lgp_verify SOURCES test_verify.cpp LIBS corvid_lgp)
+corvid_add_test(test_lgp_results SOURCES test_results.cpp LIBS corvid_lgp)
 if(TARGET corvid_pddl)
   corvid_add_test(test_lgp_translate SOURCES test_translate.cpp LIBS corvid_lgp corvid_pddl)
 endif()
