@@ -263,7 +263,7 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
   if (options_.stallIterations > 0 && mode == Ipopt::RegularMode) {
-    if (infPr <= options_.constraintTolerance) {
+    if (infPr <= options_.stallConstraintTolerance) {
       objectiveHistory_.push_back(f);
       const int n = static_cast<int>(objectiveHistory_.size());
       if (n > options_.stallIterations) {

@@ -23,6 +23,7 @@ std::string SolverOptions::validate() const {
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (stallIterations < 0) out << "stallIterations must be >= 0. ";
   if (!(stallRelativeDecrease >= 0)) out << "stallRelativeDecrease must be >= 0. ";
+  if (!(stallConstraintTolerance > 0)) out << "stallConstraintTolerance must be positive. ";
   std::string s = out.str();
   if (!s.empty()) s.pop_back();
   return s;

@@ -33,10 +33,12 @@ struct SolverOptions {
   double muInit = 0.1;                ///< initial barrier parameter
   bool adaptiveMu = false;            ///< Ipopt mu_strategy adaptive (else monotone)
   /// Stop early, reporting convergence, once the constraint violation (Ipopt's inf_pr, max
-  /// norm) stayed below constraintTolerance for stallIterations iterations while the
+  /// norm) stayed below stallConstraintTolerance for stallIterations iterations while the
   /// objective fell by less than stallRelativeDecrease (relative) over them. 0 disables.
+  /// For programs where Ipopt cycles near a feasible optimum (an inexact Hessian).
   int stallIterations = 0;
   double stallRelativeDecrease = 1e-3;
+  double stallConstraintTolerance = 1e-4;
   bool warmStart = false;  ///< use the multipliers passed to solve() (warm_start_init_point)
   int printLevel = 0;      ///< Ipopt print_level; 0 keeps Ipopt silent
   std::string linearSolver = "mumps";

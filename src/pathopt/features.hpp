@@ -27,6 +27,9 @@ class ControlAcceleration : public PathTerm {
 class ControlGap : public PathTerm {
  public:
   ControlGap(PathContext& ctx, int t, double weight);
+  /// The plain difference q(t) - q(t-1) (group "static"): robot at rest across a P1/P2
+  /// switch, whose two slices are an instant apart.
+  static std::shared_ptr<ControlGap> hold(PathContext& ctx, int t);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;

@@ -48,6 +48,12 @@ ControlGap::ControlGap(PathContext& ctx, int t, double weight)
   for (int k = 0; k < 2; ++k) declareQ(k, ctx.model().robotQ);
 }
 
+std::shared_ptr<ControlGap> ControlGap::hold(PathContext& ctx, int t) {
+  auto g = std::make_shared<ControlGap>(ctx, t, 1.0);
+  g->scale_ = 1.0;
+  return g;
+}
+
 void ControlGap::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                          Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& rq = ctx_.model().robotQ;

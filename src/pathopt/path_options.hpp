@@ -50,12 +50,17 @@ struct PathOptions {
   /// Wall-clock limit per bound solve in seconds (P3 with its P2 initialisation counts once).
   double timeLimit = 10.0;
   /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
-  /// adaptive barrier update, which needed fewer iterations on the physics scenes.
+  /// adaptive barrier update (fewer iterations on the physics scenes) and the stall stop
+  /// (15 iterations within 1e-4 violation and 1e-4 relative cost change: with the
+  /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum).
   optim::SolverOptions solver = defaultSolverOptions();
 
   static optim::SolverOptions defaultSolverOptions() {
     optim::SolverOptions s;
     s.adaptiveMu = true;
+    s.stallIterations = 15;
+    s.stallRelativeDecrease = 1e-4;
+    s.stallConstraintTolerance = 1e-4;
     return s;
   }
   /// P3 only: plan collision-free robot motions between P2 keyframes with OMPL RRTConnect
@@ -64,7 +69,7 @@ struct PathOptions {
   /// Add the curvature of the equality constraints that depend on robot joints (central
   /// differences of J^T lambda: the robot kinematics' second derivatives) to the
   /// Gauss-Newton Hessian; distances always contribute their analytic convex part.
-  bool numericCurvature = false;
+  bool numericCurvature = true;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;

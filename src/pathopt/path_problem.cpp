@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "collision/broad_phase.hpp"
+#include "collision/signed_distance.hpp"
 #include "pathopt/features.hpp"
 #include "pathopt/path_layout.hpp"
 #include "pathopt/path_term.hpp"
@@ -30,6 +31,7 @@ struct PathProblem::Impl {
   std::vector<std::string> groups;
   double constantViolation = 0;
   std::vector<int> lambdaVars;
+  std::vector<std::vector<int>> restingOn;  ///< per frame: frames it touches in the loaded scene
 
   void add(const std::shared_ptr<PathTerm>& term, TermKind kind, bool countIfConstant = true) {
     if (term->isConstant()) {
@@ -121,6 +123,10 @@ void PathProblem::Impl::addCosts() {
     if (isP3()) {
       add(std::make_shared<internal::ControlAcceleration>(*ctx, t, options.accelerationWeight),
           TermKind::kCost);
+    } else if (std::count(layout.switchSlice.begin(), layout.switchSlice.end(), t) && t > 0) {
+      // Just before and just after a switch: one instant, the robot does not move (a cost
+      // of 12 |dq|^2 / gap^3 would make the program needlessly stiff).
+      add(internal::ControlGap::hold(*ctx, t), TermKind::kEquality);
     } else {
       add(std::make_shared<internal::ControlGap>(*ctx, t, options.accelerationWeight),
           TermKind::kCost);
@@ -296,6 +302,17 @@ void PathProblem::Impl::addEffectTerms() {
 
 void PathProblem::Impl::addCollisionTerms() {
   if (!options.collisionAvoidance) return;
+  restingOn.assign(scene->numFrames(), {});
+  {
+    geometry::SceneState s0(*scene);
+    collision::BroadPhase bp(*scene);
+    bp.update(s0);
+    for (auto [a, b] : bp.candidatePairs(1e-3)) {
+      if (collision::frameDistance(s0, a, b).distance > 1e-3) continue;
+      restingOn[a].push_back(b);
+      restingOn[b].push_back(a);
+    }
+  }
   const int K = model.numSteps;
   for (int t = 0; t < layout.numSlices; ++t) {
     const auto& cfg = ctx->config(t);
@@ -308,15 +325,13 @@ void PathProblem::Impl::addCollisionTerms() {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       touching.insert({std::min(ra, rb), std::max(ra, rb)});
     };
-    int current = -1, upcoming = -1;
+    // Frames of an action touch around its switch: within a quarter phase in P3, the two
+    // slices of the switch in P1/P2. A switched object also leaves (or reaches) whatever it
+    // rested on in the loaded scene.
+    const int window = isP3() ? std::max(1, options.slicesPerPhase / 4) : 0;
     for (int j = 0; j < K; ++j) {
       const int s = layout.switchSlice[j];
-      if (s < 0) continue;
-      if (s <= t) current = j;
-      if (s >= t && upcoming < 0) upcoming = j;
-    }
-    for (int j : {current, upcoming}) {
-      if (j < 0) continue;
+      if (s < 0 || t < s - 1 - window || t > s + window) continue;
       for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
       for (int f : model.switchedFrames[j]) {
         const FrameMode& m = model.modes[j + 1][f];
@@ -324,6 +339,7 @@ void PathProblem::Impl::addCollisionTerms() {
         if (m.pusher >= 0) mark(f, m.pusher);
         const FrameMode& before = model.modes[j][f];
         if (before.parent >= 0) mark(f, before.parent);
+        for (int g : restingOn[f]) mark(f, g);
       }
     }
     for (int f = 0; f < cfg.numFrames(); ++f) {

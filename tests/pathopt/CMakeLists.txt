@@ -1,3 +1,3 @@
 corvid_add_test(test_pathopt
   SOURCES test_jacobians.cpp test_physics.cpp
-  LIBS corvid_pathopt)
+  LIBS corvid_pathopt corvid_io)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "collision/signed_distance.hpp"
+#include "io/scene_loader.hpp"
 #include "pathopt/bound.hpp"
 #include "test_scenes.hpp"
 
@@ -120,6 +121,34 @@ TEST(Physics, GraspAndPlaceIsFeasibleAndRestsOnTheTray) {
       const int s = r.switchSlices[1];
       for (int t = s; t < static_cast<int>(r.slices.size()); ++t)
         EXPECT_LT((pos(r, t, ball) - pos(r, s, ball)).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
+  const Scene scene =
+      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
+  PathOptions o = testOptions();
+  o.slicesPerPhase = 20;
+  const int box = scene.index("box"), tray = scene.index("tray"), gripper = scene.index("gripperR");
+  for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
+    const BoundResult r = solveBound(scene, sk, level, o);
+    ASSERT_TRUE(r.feasible) << r.briefReport();
+    EXPECT_LT(r.equalityViolation + r.inequalityViolation, 1e-3);
+    const auto& last = r.slices.back();
+    EXPECT_EQ(last.modes[box], "stable:tray");
+    const Eigen::Vector3d rel = last.poses[tray].inverse() * last.poses[box].pos;
+    EXPECT_NEAR(rel.z(), 0.5 * (0.04 + 0.08), 1e-4);
+    EXPECT_LE(std::abs(rel.x()), 0.125 - 0.02 + 1e-4);
+    EXPECT_LE(std::abs(rel.y()), 0.125 - 0.02 + 1e-4);
+    if (level == BoundLevel::kPath) {
+      const int g = r.switchSlices[0];
+      // At the grasp the gripper point is inside the box (2 cm margin to each face).
+      const Eigen::Vector3d inBox = r.slices[g].poses[box].inverse() * r.slices[g].poses[gripper].pos;
+      EXPECT_LE(inBox.cwiseAbs().maxCoeff(), 0.04 - 0.02 + 1e-4);
+      EXPECT_EQ(r.slices[g].modes[box], "stable:gripperR");
+      EXPECT_EQ(r.slices[g - 1].modes[box], "stable:world");
     }
   }
 }
