@@ -63,9 +63,6 @@ struct PathOptions {
     s.stallConstraintTolerance = 1e-4;
     return s;
   }
-  /// P3 only: plan collision-free robot motions between P2 keyframes with OMPL RRTConnect
-  /// before the path solve (the initial guess only).
-  bool omplInitialisation = false;
   /// Add the curvature of the equality constraints that depend on robot joints (central
   /// differences of J^T lambda: the robot kinematics' second derivatives) to the
   /// Gauss-Newton Hessian; distances always contribute their analytic convex part.
@@ -73,7 +70,9 @@ struct PathOptions {
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
-  unsigned seed = 0;  ///< for the randomised parts (OMPL initialisation)
+  /// Seed for randomised parts. The solves are deterministic today (no random restarts), so
+  /// the value does not change results; it is kept so callers can record it.
+  unsigned seed = 0;
 
   /// Empty when valid, else what is wrong.
   std::string validate() const;
