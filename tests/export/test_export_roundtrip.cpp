@@ -122,7 +122,9 @@ void checkCompat(const TaskFiles& f, bool strips) {
     EXPECT_EQ(e.domainText.find(":negative-preconditions"), std::string::npos);
   }
   EXPECT_EQ(e.domainText.find("(when"), std::string::npos);
-  if (d.derived.empty()) EXPECT_EQ(e.domainText.find("(forall"), std::string::npos);
+  if (d.derived.empty()) {
+    EXPECT_EQ(e.domainText.find("(forall"), std::string::npos);
+  }
   EXPECT_EQ(e.domainText.find("(either"), std::string::npos);
   int states = 0;
   EXPECT_EQ(corvid::testing::compareBehaviour(original, compiled, e, !strips, 300, &states), "")
