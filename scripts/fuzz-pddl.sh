@@ -14,7 +14,7 @@ sample=$shared/pddl/ipc-sample
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCORVID_FUZZ=ON \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" --target fuzz_pddl_parser
+cmake --build "$build" --target fuzz_pddl_parser -j"${CORVID_JOBS:-2}"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

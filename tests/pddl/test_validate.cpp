@@ -179,6 +179,33 @@ TEST(PddlValidate, DerivedPredicatesQuantifiersAndWhen) {
   EXPECT_TRUE(check(t, "(make-p b)\n(mark-all)\n").valid);
 }
 
+TEST(PddlValidate, CostsFollowTheMetric) {
+  std::string dir = std::string(CORVID_SOURCE_DIR) + "/tests/pddl/malformed/";
+  Task t;
+  t.domain = pddl::parseDomainFile(dir + "cost-domain.pddl");
+  const char* withMetric =
+      "(define (problem c2) (:domain costs) (:objects a b c)"
+      " (:init (at a) (road a b) (road b c) (= (len a b) 3) (= (len b c) 4) (= (total-cost) 0))"
+      " (:goal (at c)) (:metric minimize (total-cost)))";
+  t.problem = pddl::parseProblem(withMetric, "c2.pddl");
+  pddl::checkProblem(t.domain, t.problem);
+  EXPECT_EQ(check(t, "(go a b)\n(go b c)\n").message, "Plan valid, cost 7");
+  EXPECT_EQ(translators::groundTask(t.domain, t.problem).operators.size(), 2u);
+  // A missing cost value makes the step fail under the metric...
+  t.problem = pddl::parseProblemFile(dir + "missing-cost.pddl", t.domain);
+  EXPECT_EQ(check(t, "(go a b)\n(go b c)\n").message,
+            "plan.txt:2:1: Plan failed to execute: step 2 (go b c): the value of (len b c) is undefined");
+  // ... and is irrelevant without it: the cost is the plan length.
+  t.problem = pddl::parseProblem(
+      "(define (problem c3) (:domain costs) (:objects a b c) (:init (at a) (road a b) (road b c))"
+      " (:goal (at c)))", "c3.pddl");
+  pddl::checkProblem(t.domain, t.problem);
+  EXPECT_EQ(check(t, "(go a b)\n(go b c)\n").message, "Plan valid, cost 2");
+  task::GroundTask g = translators::groundTask(t.domain, t.problem);
+  EXPECT_FALSE(g.hasActionCosts);
+  for (const auto& o : g.operators) EXPECT_EQ(o.cost, 1);
+}
+
 TEST(PddlValidate, MalformedPlanFiles) {
   try {
     validate::parsePlan("(pick-up b)\n(stack (b) a)\n", "bad.plan");

@@ -284,7 +284,10 @@ class Replayer {
       case Effect::Kind::kWhen:
         if (eval(e.condition, b)) collect(e.children[0], b, c);
         return;
-      case Effect::Kind::kIncrease: c.cost += value(e.value, b); return;
+      case Effect::Kind::kIncrease:
+        // Without the total-cost metric the plan's cost is its length, as for the grounder.
+        if (p_.hasMetric) c.cost += value(e.value, b);
+        return;
     }
   }
 
