@@ -167,5 +167,6 @@ TEST_P(PhysicalExport, SymbolicPartGroundsToTheOriginalWithoutGeometry) {
 INSTANTIATE_TEST_SUITE_P(Rss18, PhysicalExport, ::testing::ValuesIn(physicalTasks()),
                          [](const auto& info) { return info.param.name; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PhysicalExport);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ExportRoundTrip);
 
 }  // namespace
