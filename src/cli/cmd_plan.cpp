@@ -145,7 +145,12 @@ int run(int argc, char** argv) {
   int planCount = 0;
   input.onPlan = [&](const Plan& p) {
     ++planCount;
-    if (numbered) writeFileAtomic(planFile + "." + std::to_string(planCount), planText(task, p));
+    // The plan file always holds the best plan so far, so a run killed from outside
+    // (e.g. by a competition's memory limit) still leaves its best answer behind.
+    if (numbered) {
+      writeFileAtomic(planFile + "." + std::to_string(planCount), planText(task, p));
+      writeFileAtomic(planFile, planText(task, p));
+    }
     if (!quiet)
       std::cout << "plan " << planCount << ": length " << p.steps.size() << ", cost "
                 << formatPlanCost(p.cost) << ", after " << std::fixed << std::setprecision(3)
