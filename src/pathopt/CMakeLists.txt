@@ -4,3 +4,8 @@ add_library(corvid_pathopt
   features_pose.cpp features_contact.cpp path_problem.cpp bound.cpp)
 target_include_directories(corvid_pathopt PUBLIC ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_pathopt PUBLIC corvid_optim corvid_geometry corvid_collision)
+
+# corvid_bench_pathopt: bound solve times on the two-arm grasp-and-place scene.
+if(CORVID_BUILD_BENCHMARKS AND TARGET corvid_io)
+  add_subdirectory(bench)
+endif()

@@ -139,22 +139,39 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
     if (level != BoundLevel::kPath) {
       r = solveLevel(scene, skeleton, level, options, nullptr, nullptr, options.timeLimit);
     } else {
-      PathProblem coarse(scene, skeleton, BoundLevel::kSequence, options);
-      Eigen::VectorXd xc;
-      int coarseIterations = 0;
-      if (initialisation && initialisation->level == BoundLevel::kSequence &&
-          initialisation->internal) {
-        xc = static_cast<const CoarseSolution*>(initialisation->internal.get())->x;
+      auto path = [&](const PathOptions& o, const BoundResult* init) {
+        PathProblem coarse(scene, skeleton, BoundLevel::kSequence, o);
+        Eigen::VectorXd xc;
+        int coarseIterations = 0;
+        if (init && init->level == BoundLevel::kSequence && init->internal)
+          xc = static_cast<const CoarseSolution*>(init->internal.get())->x;
+        if (xc.size() != coarse.problem().numVariables()) {
+          const BoundResult rc = solveLevel(scene, skeleton, BoundLevel::kSequence, o, nullptr,
+                                            nullptr, o.timeLimit > 0 ? o.timeLimit - elapsed() : 0);
+          xc = static_cast<const CoarseSolution*>(rc.internal.get())->x;
+          coarseIterations = rc.iterations;
+        }
+        const double left = o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0;
+        BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &coarse, &xc, left);
+        rp.iterations += coarseIterations;
+        return rp;
+      };
+      r = path(options, initialisation);
+      // Both Hessians failed from this P2 point: a P2 solved with the other Hessian lands
+      // elsewhere and may lead P3 to a feasible path.
+      if (!r.feasible && options.curvatureFallback &&
+          (options.timeLimit <= 0 || elapsed() < 0.5 * options.timeLimit)) {
+        PathOptions other = options;
+        other.numericCurvature = !options.numericCurvature;
+        other.curvatureFallback = false;
+        BoundResult r2 = path(other, nullptr);
+        r2.iterations += r.iterations;
+        if (r2.feasible || r2.equalityViolation + r2.inequalityViolation <
+                               r.equalityViolation + r.inequalityViolation)
+          r = r2;
+        else
+          r.iterations = r2.iterations;
       }
-      if (xc.size() != coarse.problem().numVariables()) {
-        const BoundResult rc = solveLevel(scene, skeleton, BoundLevel::kSequence, options, nullptr,
-                                          nullptr, options.timeLimit);
-        xc = static_cast<const CoarseSolution*>(rc.internal.get())->x;
-        coarseIterations = rc.iterations;
-      }
-      const double left = options.timeLimit > 0 ? std::max(1e-3, options.timeLimit - elapsed()) : 0;
-      r = solveLevel(scene, skeleton, BoundLevel::kPath, options, &coarse, &xc, left);
-      r.iterations += coarseIterations;
     }
   } catch (const std::invalid_argument& ex) {
     r = BoundResult();

@@ -66,7 +66,7 @@ struct PathOptions {
   /// Add the curvature of the equality constraints that depend on robot joints (central
   /// differences of J^T lambda: the robot kinematics' second derivatives) to the
   /// Gauss-Newton Hessian; distances always contribute their analytic convex part.
-  bool numericCurvature = true;
+  bool numericCurvature = false;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;

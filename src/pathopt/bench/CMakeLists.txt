@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(corvid_bench_pathopt bench_pathopt.cpp)
+target_link_libraries(corvid_bench_pathopt PRIVATE corvid_pathopt corvid_io benchmark::benchmark)
+target_compile_definitions(corvid_bench_pathopt PRIVATE CORVID_SOURCE_DIR="${CORVID_SOURCE_DIR}")
+set_target_properties(corvid_bench_pathopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

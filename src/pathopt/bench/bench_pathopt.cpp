@@ -1,0 +1,101 @@
+// Bound solve times on the two-arm robot: grasp a box with the right gripper, place it on a
+// tray (tests/pathopt/scenes/two_arm_grasp_place.yaml). Targets (issue 4): P1 < 5 ms,
+// P2 < 30 ms, P3 at 20 slices per phase < 300 ms, P3 growing about linearly with the slices
+// per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
+// _LBFGS and _Curvature variants compare the Hessian choices (default: Gauss-Newton without
+// the numeric constraint curvature, which is the fallback).
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "io/scene_loader.hpp"
+#include "pathopt/bound.hpp"
+
+namespace {
+
+using corvid::pathopt::BoundLevel;
+using corvid::pathopt::BoundResult;
+using corvid::pathopt::PathOptions;
+using corvid::pathopt::Predicate;
+using corvid::pathopt::Skeleton;
+
+const corvid::geometry::Scene& scene() {
+  static const corvid::geometry::Scene s = corvid::io::loadScene(
+      std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  return s;
+}
+
+Skeleton graspPlace() {
+  Skeleton sk;
+  sk.steps.push_back({"grasp", {"gripperR", "box"},
+                      {{Predicate::kInside, {"gripperR", "box"}, false},
+                       {Predicate::kStaFree, {"gripperR", "box"}, true}}});
+  sk.steps.push_back({"place", {"gripperR", "box", "tray"},
+                      {{Predicate::kAbove, {"box", "tray"}, false},
+                       {Predicate::kStaOn, {"tray", "box"}, true}}});
+  return sk;
+}
+
+enum class Variant { kDefault, kLbfgs, kCurvature };
+
+PathOptions options(Variant v, int slices) {
+  PathOptions o;
+  o.slicesPerPhase = slices;
+  if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
+  if (v == Variant::kCurvature) o.numericCurvature = true;
+  return o;
+}
+
+void run(benchmark::State& state, BoundLevel level, Variant v, int slices) {
+  const Skeleton sk = graspPlace();
+  const PathOptions o = options(v, slices);
+  BoundResult r;
+  for (auto _ : state) {
+    if (level == BoundLevel::kPath) {
+      // The P2 initialisation is part of a P3 solve for the tree search only when it has
+      // no P2 result yet; here it is computed outside the timed region, as MBTS does.
+      state.PauseTiming();
+      const BoundResult p2 = corvid::pathopt::solveBound(scene(), sk, BoundLevel::kSequence, o);
+      state.ResumeTiming();
+      r = corvid::pathopt::solveBound(scene(), sk, level, o, &p2);
+    } else {
+      r = corvid::pathopt::solveBound(scene(), sk, level, o);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["feasible"] = r.feasible ? 1 : 0;
+  state.counters["iterations"] = r.iterations;
+  state.counters["cost"] = r.cost;
+  state.counters["violation"] = r.equalityViolation + r.inequalityViolation;
+}
+
+void BM_P1_GraspPlace(benchmark::State& s) { run(s, BoundLevel::kPose, Variant::kDefault, 20); }
+void BM_P2_GraspPlace(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kDefault, 20); }
+void BM_P3_GraspPlace(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kDefault, static_cast<int>(s.range(0)));
+}
+void BM_P1_GraspPlace_LBFGS(benchmark::State& s) { run(s, BoundLevel::kPose, Variant::kLbfgs, 20); }
+void BM_P2_GraspPlace_LBFGS(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kLbfgs, 20); }
+void BM_P3_GraspPlace_LBFGS(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kLbfgs, static_cast<int>(s.range(0)));
+}
+void BM_P2_GraspPlace_Curvature(benchmark::State& s) {
+  run(s, BoundLevel::kSequence, Variant::kCurvature, 20);
+}
+void BM_P3_GraspPlace_Curvature(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kCurvature, static_cast<int>(s.range(0)));
+}
+
+BENCHMARK(BM_P1_GraspPlace)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P1_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_LBFGS)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_Curvature)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Curvature)->Arg(20)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
