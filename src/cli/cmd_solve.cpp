@@ -1,4 +1,5 @@
 // `corvid solve`: LGP with multi-bound tree search on a physical PDDL task and a scene.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -29,7 +30,8 @@ int run(int argc, char** argv) {
   std::string first, second, scenePath, outDir, planner = "mbts", parallel = "processes";
   std::string skeletonText;
   std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
-  double timeLimit = 60, boundTimeLimit = 10, phaseDuration = 0.5;
+  double timeLimit = 60, phaseDuration = 0.5;
+  double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false;
@@ -49,7 +51,10 @@ int run(int argc, char** argv) {
   args.option("threads", &threads, "parallel bound solves (0 = all cores)", 0, 1024);
   args.option("steps-per-phase", &stepsPerPhase, "P3 slices per action phase", 2, 1000);
   args.option("phase-duration", &phaseDuration, "seconds per action phase", 0.01, 100);
-  args.option("bound-time-limit", &boundTimeLimit, "wall seconds per bound solve", 0.01, 1e5);
+  args.option("p1-time-limit", &levelLimit[0], "wall seconds per P1 solve", 0.01, 1e5);
+  args.option("p2-time-limit", &levelLimit[1], "wall seconds per P2 solve", 0.01, 1e5);
+  args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (with its P2)", 0.01,
+              1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("planner", &planner, "decision-tree search", {"mbts"});
   args.option("parallel", &parallel,
@@ -99,7 +104,7 @@ int run(int argc, char** argv) {
   pathopt::PathOptions po;
   po.slicesPerPhase = stepsPerPhase;
   po.phaseDuration = phaseDuration;
-  po.timeLimit = boundTimeLimit;
+  po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
@@ -110,6 +115,7 @@ int run(int argc, char** argv) {
   so.solutions = solutions;
   so.seed = static_cast<std::uint64_t>(seed);
   so.threads = threads;
+  for (int k = 0; k < 3; ++k) so.levelTimeLimit[k] = levelLimit[k];
   so.processes = parallel == "processes";
   so.maxDepth = maxDepth;
   so.generalise = !noGeneralise;

@@ -238,6 +238,7 @@ class Search {
       jobs[i].seed = mix(opt_.seed ^ mix(static_cast<std::uint64_t>(node.id) * 4 + li));
       jobs[i].previous = li > 0 && node.outcome[li - 1] ? node.outcome[li - 1].get() : nullptr;
       jobs[i].timeLimit = remaining;
+      if (opt_.levelTimeLimit[li] > 0) jobs[i].timeLimit = std::min(remaining, opt_.levelTimeLimit[li]);
     }
     std::atomic<std::size_t> next{0};
     auto work = [&](BoundWorker* w) {

@@ -39,6 +39,8 @@ struct SearchOptions {
   int batchP3 = 2;
   long long maxNodes = 2000000;
   bool generalise = true;      ///< the infeasibility generalisation of the original
+  /// Wall seconds per bound solve at P1, P2, P3 (0 = only the search's remaining time).
+  double levelTimeLimit[3] = {0, 0, 0};
   std::ostream* progress = nullptr;  ///< live progress lines; null = quiet
   double progressInterval = 0.5;     ///< seconds between progress lines
 };
