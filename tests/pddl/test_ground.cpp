@@ -81,12 +81,16 @@ TEST(PddlGround, PhilosophersDerivedPredicatesInStrata) {
     const auto& a = g.axioms[i];
     EXPECT_TRUE(g.facts[a.head].derived);
     heads.insert(g.facts[a.head].predicate);
-    if (i > 0) EXPECT_LE(g.axioms[i - 1].stratum, a.stratum);
+    if (i > 0) {
+      EXPECT_LE(g.axioms[i - 1].stratum, a.stratum);
+    }
     for (const auto& l : a.body)
       if (l.negated && g.facts[l.fact].derived) {
         // negated derived facts come from strictly lower strata
         for (const auto& b : g.axioms)
-          if (b.head == l.fact) EXPECT_LT(b.stratum, a.stratum);
+          if (b.head == l.fact) {
+            EXPECT_LT(b.stratum, a.stratum);
+          }
       }
   }
   EXPECT_TRUE(heads.count("blocked"));
@@ -193,7 +197,10 @@ TEST(PddlGround, QuantifiersDisjunctionEqualityAndStatics) {
   EXPECT_TRUE(derived.count("(reach a k)"));
   EXPECT_TRUE(derived.count("(reach b k)"));
   EXPECT_FALSE(derived.count("(reach k a)"));
-  EXPECT_TRUE(derived.count("(lonely k)"));
+  // Only (lonely a) is needed (by the goal); the other lonely facts are pruned as irrelevant.
+  int lonelyFacts = 0;
+  for (const auto& f : g.facts) lonelyFacts += f.predicate == "lonely" ? 1 : 0;
+  EXPECT_EQ(lonelyFacts, 1);
   EXPECT_FALSE(derived.count("(lonely a)"));
 }
 

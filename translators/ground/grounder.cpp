@@ -507,7 +507,68 @@ class Grounder {
       g.goal.push_back({unreachableFact(l.predicate == kEqualityPredicate ? "=" : t_.predicates[l.predicate].name, args), false});
     }
     g.goalRelaxedReachable = reachable;
+    pruneIrrelevantDerived(&g);
     return g;
+  }
+
+  /// Keeps only the derived facts that a precondition, an effect condition or the goal needs
+  /// (directly or through other axioms), with their axioms, and renumbers the facts.
+  static void pruneIrrelevantDerived(task::GroundTask* g) {
+    std::vector<char> relevant(g->facts.size(), 0);
+    std::vector<task::FactId> stack;
+    auto need = [&](const std::vector<task::Literal>& lits) {
+      for (const auto& l : lits)
+        if (g->facts[l.fact].derived && !relevant[l.fact]) {
+          relevant[l.fact] = 1;
+          stack.push_back(l.fact);
+        }
+    };
+    for (const auto& o : g->operators) {
+      need(o.precondition);
+      for (const auto& e : o.effects) need(e.condition);
+    }
+    need(g->goal);
+    std::unordered_map<task::FactId, std::vector<std::size_t>> byHead;
+    for (std::size_t i = 0; i < g->axioms.size(); ++i) byHead[g->axioms[i].head].push_back(i);
+    while (!stack.empty()) {
+      task::FactId f = stack.back();
+      stack.pop_back();
+      auto it = byHead.find(f);
+      if (it == byHead.end()) continue;
+      for (std::size_t i : it->second) need(g->axioms[i].body);
+    }
+    std::vector<task::FactId> newId(g->facts.size(), -1);
+    std::vector<task::Fact> facts;
+    for (std::size_t f = 0; f < g->facts.size(); ++f) {
+      if (g->facts[f].derived && !relevant[f]) continue;
+      newId[f] = static_cast<task::FactId>(facts.size());
+      facts.push_back(std::move(g->facts[f]));
+    }
+    if (facts.size() == g->facts.size()) {
+      g->facts = std::move(facts);
+      return;
+    }
+    auto remap = [&](std::vector<task::Literal>& lits) {
+      for (auto& l : lits) l.fact = newId[l.fact];
+    };
+    for (auto& o : g->operators) {
+      remap(o.precondition);
+      for (auto& e : o.effects) {
+        remap(e.condition);
+        e.fact = newId[e.fact];
+      }
+    }
+    std::vector<task::Axiom> axioms;
+    for (auto& a : g->axioms) {
+      if (newId[a.head] < 0) continue;
+      a.head = newId[a.head];
+      remap(a.body);
+      axioms.push_back(std::move(a));
+    }
+    g->axioms = std::move(axioms);
+    remap(g->goal);
+    for (auto& f : g->init) f = newId[f];
+    g->facts = std::move(facts);
   }
 
   /// Drops axioms whose body includes the body of another axiom with the same head (the
