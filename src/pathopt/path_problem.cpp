@@ -217,10 +217,16 @@ void PathProblem::Impl::addModeTerms() {
   // except when it takes part in an impulse exchange there.
   for (int j = 0; j < model.numSteps; ++j) {
     const int s = layout.switchSlice[j];
-    for (int f : model.switchedFrames[j])
-      if (!impulseAt(s, f))
+    for (int f : model.switchedFrames[j]) {
+      // A moving object that comes to rest (a landing on a support or a catch) exchanges an
+      // impulse with what stops it, so it is exempt like the partners of an impulse.
+      const ModeKind before = model.modes[j][f].kind, after = model.modes[j + 1][f].kind;
+      const bool landing = (before == ModeKind::kFree || before == ModeKind::kSlide) &&
+                           after == ModeKind::kStable;
+      if (!impulseAt(s, f) && !landing)
         add(std::make_shared<internal::WorldAcceleration>(*ctx, s, f, Eigen::Vector3d::Zero()),
             TermKind::kEquality);
+    }
   }
 }
 
