@@ -19,3 +19,15 @@ apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${packages[@]}"
 # Debian's nodejs ships npm separately; other node builds bring their own.
 command -v npm >/dev/null 2>&1 || apt-get install -y -qq --no-install-recommends npm
+
+# npm packages (three.js and esbuild for the viewer, the `strips` planner) come from the npm
+# registry at the versions of the committed lock files. Fetch them into npm's cache now, so
+# that the build's `npm ci --prefer-offline` steps install them without the network.
+here=$(cd "$(dirname "$0")/.." && pwd)
+for lock in "$here/src/viewer/package-lock.json" "$here/scripts/strips-planner/package-lock.json"; do
+  [ -f "$lock" ] || continue
+  tmp=$(mktemp -d)
+  cp "$(dirname "$lock")/package.json" "$lock" "$tmp/"
+  (cd "$tmp" && npm ci --no-audit --no-fund --loglevel=error --ignore-scripts >/dev/null)
+  rm -rf "$tmp"
+done
