@@ -1,13 +1,12 @@
 #pragma once
 // The IPC sample tasks with their proven optimal costs (optimal-costs.csv), loaded once.
 
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "tests/pddl/task_files.hpp"
 #include "translators/load.hpp"
 
 namespace corvid::planners::testing {
@@ -18,21 +17,9 @@ struct SampleTask {
   double optimalCost = -1;      // -1 when not listed
 };
 
-inline std::string sampleDir() { return std::string(CORVID_SHARED_DIR) + "/pddl/ipc-sample"; }
-
-inline std::map<std::pair<std::string, std::string>, double> optimalCosts() {
-  std::map<std::pair<std::string, std::string>, double> costs;
-  std::ifstream in(sampleDir() + "/optimal-costs.csv");
-  std::string line;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string d, p, c;
-    if (!std::getline(ss, d, ',') || !std::getline(ss, p, ',') || !std::getline(ss, c)) continue;
-    if (d == "domain") continue;
-    costs[{d, p}] = std::stod(c);
-  }
-  return costs;
-}
+// The sample folder and the optimal-cost table are read by the front end's tests too.
+using corvid::testing::optimalCosts;
+using corvid::testing::sampleDir;
 
 inline SampleTask sampleTask(const std::string& domain, const std::string& problem) {
   static const auto costs = optimalCosts();
