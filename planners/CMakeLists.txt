@@ -19,7 +19,7 @@ add_library(corvid_planners
 target_include_directories(corvid_planners PUBLIC ${CORVID_SOURCE_DIR} ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_planners PUBLIC corvid_common)
 
-# External IPC planners (planners/external) bring their own CMakeLists.txt.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/external/CMakeLists.txt)
-  add_subdirectory(external)
+# External IPC planners (planners/ipc) bring their own CMakeLists.txt.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ipc/CMakeLists.txt)
+  add_subdirectory(ipc)
 endif()

@@ -5,7 +5,7 @@
 #include "common/args.hpp"
 #include "common/diagnostics.hpp"
 #include "common/exit_codes.hpp"
-#include "planners/external/external_planner.hpp"
+#include "planners/ipc/external_planner.hpp"
 #include "translators/export/exporter.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "planners/external/plan_matching.hpp"
+#include "planners/ipc/plan_matching.hpp"
 
 namespace corvid::testing {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/process_runner.hpp"
 
 namespace fs = std::filesystem;
 

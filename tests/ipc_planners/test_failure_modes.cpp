@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "planners/external/external_planner.hpp"
+#include "planners/ipc/external_planner.hpp"
 #include "process_check.hpp"
 #include "translators/load.hpp"
 

@@ -1,4 +1,4 @@
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/process_runner.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

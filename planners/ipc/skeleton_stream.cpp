@@ -1,11 +1,11 @@
-#include "planners/external/skeleton_stream.hpp"
+#include "planners/ipc/skeleton_stream.hpp"
 
 #include <chrono>
 #include <cmath>
 
-#include "planners/external/external_planner.hpp"
-#include "planners/external/forbid_plans.hpp"
-#include "planners/external/plan_matching.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/forbid_plans.hpp"
+#include "planners/ipc/plan_matching.hpp"
 #include "translators/export/ground_writer.hpp"
 
 namespace corvid::external {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/external/plan_file.hpp"
+#include "planners/ipc/plan_file.hpp"
 #include "translators/task/ground_task.hpp"
 
 namespace corvid::external {

@@ -5,10 +5,10 @@
 
 #include <set>
 
-#include "planners/external/external_planner.hpp"
-#include "planners/external/forbid_plans.hpp"
-#include "planners/external/process_runner.hpp"
-#include "planners/external/skeleton_stream.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/forbid_plans.hpp"
+#include "planners/ipc/process_runner.hpp"
+#include "planners/ipc/skeleton_stream.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
 #include "translators/validate/validator.hpp"
@@ -19,7 +19,7 @@ using corvid::planners::PlanStatus;
 namespace {
 
 const std::string kBlocks = std::string(CORVID_SHARED_DIR) + "/pddl/ipc-sample/blocks/";
-const std::string kData = std::string(CORVID_SOURCE_DIR) + "/tests/external/data/";
+const std::string kData = std::string(CORVID_SOURCE_DIR) + "/tests/ipc_planners/data/";
 
 struct Loaded {
   corvid::pddl::Domain domain;

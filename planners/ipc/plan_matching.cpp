@@ -1,4 +1,4 @@
-#include "planners/external/plan_matching.hpp"
+#include "planners/ipc/plan_matching.hpp"
 
 #include <unordered_map>
 

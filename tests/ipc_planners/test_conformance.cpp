@@ -11,8 +11,8 @@
 #include <functional>
 #include <sstream>
 
-#include "planners/external/external_planner.hpp"
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/process_runner.hpp"
 #include "planners/task_planner.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
@@ -81,7 +81,7 @@ std::vector<Implementation> implementations() {
 
 std::vector<Problem> problems() {
   const std::string s = std::string(CORVID_SHARED_DIR) + "/pddl/ipc-sample/";
-  const std::string d = std::string(CORVID_SOURCE_DIR) + "/tests/external/data/";
+  const std::string d = std::string(CORVID_SOURCE_DIR) + "/tests/ipc_planners/data/";
   return {
       {"blocks_4_0", s + "blocks/domain.pddl", s + "blocks/probBLOCKS-4-0.pddl", 6},
       {"blocks_4_1", s + "blocks/domain.pddl", s + "blocks/probBLOCKS-4-1.pddl", 10},

@@ -1,4 +1,4 @@
-#include "planners/external/external_planner.hpp"
+#include "planners/ipc/external_planner.hpp"
 
 #include <signal.h>
 #include <stdlib.h>
@@ -13,9 +13,9 @@
 
 #include "common/args.hpp"
 #include "common/diagnostics.hpp"
-#include "planners/external/plan_file.hpp"
-#include "planners/external/plan_matching.hpp"
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/plan_file.hpp"
+#include "planners/ipc/plan_matching.hpp"
+#include "planners/ipc/process_runner.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
 #include "translators/validate/validator.hpp"

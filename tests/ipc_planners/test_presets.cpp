@@ -1,13 +1,13 @@
 // The fd-* presets against a stand-in for Fast Downward's driver on PATH
-// (tests/external/data/fake-fd): the command line they build, the anytime plan files, and
+// (tests/ipc_planners/data/fake-fd): the command line they build, the anytime plan files, and
 // Fast Downward's exit codes. Real Fast Downward runs in the conformance suite when present.
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include "common/args.hpp"
-#include "planners/external/external_planner.hpp"
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/process_runner.hpp"
 #include "translators/load.hpp"
 
 using corvid::planners::PlanStatus;
@@ -23,7 +23,7 @@ class FakeFastDownward : public ::testing::Test {
     if (corvid::external::findOnPath(kCorvid).empty()) GTEST_SKIP() << "corvid binary not built";
     if (corvid::external::findOnPath("python3").empty()) GTEST_SKIP() << "python3 missing";
     oldPath_ = getenv("PATH") ? getenv("PATH") : "";
-    std::string path = std::string(CORVID_SOURCE_DIR) + "/tests/external/data/fake-fd:" + oldPath_;
+    std::string path = std::string(CORVID_SOURCE_DIR) + "/tests/ipc_planners/data/fake-fd:" + oldPath_;
     setenv("PATH", path.c_str(), 1);
     setenv("CORVID_FAKE_FD_CORVID", kCorvid.c_str(), 1);
     unsetenv("CORVID_FAKE_FD_EXIT");

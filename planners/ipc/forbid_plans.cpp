@@ -1,4 +1,4 @@
-#include "planners/external/forbid_plans.hpp"
+#include "planners/ipc/forbid_plans.hpp"
 
 #include <map>
 

@@ -1,4 +1,4 @@
-#include "planners/external/plan_file.hpp"
+#include "planners/ipc/plan_file.hpp"
 
 #include <cctype>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "common/diagnostics.hpp"
-#include "planners/external/plan_file.hpp"
-#include "planners/external/process_runner.hpp"
+#include "planners/ipc/plan_file.hpp"
+#include "planners/ipc/process_runner.hpp"
 
 using corvid::external::parsePlanText;
 
