@@ -14,6 +14,7 @@ namespace corvid::pathopt::internal {
 /// sqrt(w dt) * (q(t) - 2 q(t-1) + q(t-2)) / dt^2 over the robot joints (cost).
 class ControlAcceleration : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   ControlAcceleration(PathContext& ctx, int t, double weight);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -26,6 +27,7 @@ class ControlAcceleration : public PathTerm {
 /// the least integral of w |qdd|^2 over a rest-to-rest move (cost, P1/P2).
 class ControlGap : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   ControlGap(PathContext& ctx, int t, double weight);
   /// The plain difference q(t) - q(t-1) (group "static"): robot at rest across a P1/P2
   /// switch, whose two slices are an instant apart.
@@ -40,6 +42,7 @@ class ControlGap : public PathTerm {
 /// sqrt(w T) * (q(t) - q0) over the robot joints (cost).
 class Homing : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   Homing(PathContext& ctx, int t, double weight, double duration);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -51,6 +54,7 @@ class Homing : public PathTerm {
 /// sqrt(w) * (x_i - x_i^init) for a list of decision variables (cost).
 class Regularisation : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   Regularisation(PathContext& ctx, std::vector<int> vars, Eigen::VectorXd init, double weight);
   /// Diagonal: row i reads variable i only.
   std::vector<std::pair<int, int>> pattern() const override;
@@ -66,6 +70,7 @@ class Regularisation : public PathTerm {
 /// zero velocity; the joint must exist in both slices).
 class JointHold : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   JointHold(PathContext& ctx, int t, int frame, std::vector<int> entries);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -150,6 +155,7 @@ class PlanarAcceleration : public PathTerm {
 /// Second difference of one q entry of `frame`'s joint over t-2..t, divided by dt (rad/s).
 class JointAcceleration : public PathTerm {
  public:
+  bool isLinear() const override { return true; }
   JointAcceleration(PathContext& ctx, int t, int frame, int entry);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -165,8 +171,9 @@ class Distance : public PathTerm {
  public:
   Distance(PathContext& ctx, int t, int a, int b, double sign, double offset, std::string group);
   bool hasCurvature() const override { return true; }
-  /// The curvature of |core_a - core_b| across the witness points, (I - n n^T) / rho, mapped
-  /// by their Jacobians (second derivatives of the kinematics ignored, as in Gauss-Newton).
+  /// With numeric curvature enabled: the full curvature by central differences (base class).
+  /// Otherwise the curvature of |core_a - core_b| across the witness points, (I - n n^T) /
+  /// rho, mapped by their Jacobians (second derivatives of the kinematics ignored).
   void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                     Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
@@ -201,20 +208,35 @@ class Above : public PathTerm {
   Eigen::Vector2d half_;
 };
 
-/// Moore-Wilhelms impulse exchange at slice t between striker X and struck Y (seed eqs. 3,
-/// 6). R = m_Y dv_Y; R + lambda c = 0 with c the contact normal (from Y to X) and lambda >= 0
-/// an extra variable; m_X dv_X + R = 0 when the striker is dynamic. With Y sliding on a
-/// support, both are projected onto the support's plane. dv = velocity change across t.
+/// Moore-Wilhelms impulse exchange between striker X and struck Y (seed eqs. 3, 6).
+/// R = m_Y dv_Y; R + lambda c = 0 with c the contact normal (from Y to X) at the contact slice
+/// and lambda >= 0 an extra variable; m_X dv_X + R = 0 when the striker is dynamic. With Y
+/// sliding on a support, both are projected onto the support's plane.
+///
+/// The velocity changes are linear in the world positions of a window of slices:
+/// dv = sum_k c_k p(slice_k) + constant. On the full path (P3) the window is t-2, t-1, t with
+/// c = (1, -2, 1) / dt; on the keyframes of P2 it spans the keyframes around the switch, with
+/// the free-flight velocities of a ballistic arc between keyframes (constant = -g T / 2).
+struct ImpulseWindow {
+  std::vector<int> slices;
+  int contact = 0;  ///< index into slices of the slice where the normal is taken
+  std::vector<double> cy, cx;  ///< coefficients of Y's and X's world positions per slice
+  Eigen::Vector3d constY = Eigen::Vector3d::Zero(), constX = Eigen::Vector3d::Zero();
+  /// The full-path window at switch slice t: backward differences with step dt.
+  static ImpulseWindow path(int t, double dt);
+};
+
 class Impulse : public PathTerm {
  public:
-  Impulse(PathContext& ctx, int t, int striker, int struck, int lambdaVar, double massX,
-          double massY, bool momentum, int slideSupport);
+  Impulse(PathContext& ctx, ImpulseWindow window, int striker, int struck, int lambdaVar,
+          double massX, double massY, bool momentum, int slideSupport);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
+  ImpulseWindow w_;
   int x_, y_, support_;
-  double mx_, my_, dt_;
+  double mx_, my_;
   bool momentum_;
 };
 

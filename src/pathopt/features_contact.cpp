@@ -74,6 +74,10 @@ void Distance::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
 
 void Distance::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                             Eigen::Ref<Eigen::MatrixXd> H) const {
+  if (numericCurvatureEnabled()) {
+    PathTerm::addCurvature(x, weights, H);
+    return;
+  }
   // Only the convex part: a negative multiple would make the Hessian indefinite and cost
   // Ipopt inertia corrections (collision avoidance is concave in the witness points).
   const double w = weights[0] * sign_;
@@ -135,38 +139,52 @@ void Above::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   }
 }
 
-Impulse::Impulse(PathContext& ctx, int t, int striker, int struck, int lambdaVar, double massX,
-                 double massY, bool momentum, int slideSupport)
-    : PathTerm(pairName(ctx, t, striker, struck, "impulse"), "impulse", ctx, {t - 2, t - 1, t},
-               (slideSupport >= 0 ? 2 : 3) * (momentum ? 2 : 1), {lambdaVar}),
-      x_(striker), y_(struck), support_(slideSupport), mx_(massX), my_(massY),
-      dt_(ctx.layout().dt), momentum_(momentum) {
-  for (int k = 0; k < 3; ++k) {
-    declareFrame(k, struck);
-    if (momentum) declareFrame(k, striker);
+ImpulseWindow ImpulseWindow::path(int t, double dt) {
+  ImpulseWindow w;
+  w.slices = {t - 2, t - 1, t};
+  w.contact = 2;
+  w.cy = {1.0 / dt, -2.0 / dt, 1.0 / dt};
+  w.cx = w.cy;
+  return w;
+}
+
+Impulse::Impulse(PathContext& ctx, ImpulseWindow window, int striker, int struck,
+                 int lambdaVar, double massX, double massY, bool momentum, int slideSupport)
+    : PathTerm(pairName(ctx, window.slices[window.contact], striker, struck, "impulse"),
+               "impulse", ctx, window.slices, (slideSupport >= 0 ? 2 : 3) * (momentum ? 2 : 1),
+               {lambdaVar}),
+      w_(std::move(window)), x_(striker), y_(struck), support_(slideSupport), mx_(massX),
+      my_(massY), momentum_(momentum) {
+  for (size_t k = 0; k < w_.slices.size(); ++k) {
+    if (w_.cy[k] != 0) declareFrame(static_cast<int>(k), struck);
+    if (momentum && w_.cx[k] != 0) declareFrame(static_cast<int>(k), striker);
   }
-  declareFrame(2, striker);
-  if (slideSupport >= 0) declareFrame(2, slideSupport);
+  declareFrame(w_.contact, striker);
+  declareFrame(w_.contact, struck);
+  if (slideSupport >= 0) declareFrame(w_.contact, slideSupport);
   declareExtra(0);
 }
 
 void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                       Eigen::Ref<Eigen::MatrixXd> J) const {
-  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
-  Eigen::Vector3d dvx = Eigen::Vector3d::Zero(), dvy = Eigen::Vector3d::Zero();
-  std::vector<Eigen::MatrixXd> Jy(3), Jx(3);
-  for (int k = 0; k < 3; ++k) {
+  const int n = static_cast<int>(w_.slices.size());
+  const int kc = w_.contact;
+  Eigen::Vector3d dvx = w_.constX, dvy = w_.constY;
+  std::vector<Eigen::MatrixXd> Jy(n), Jx(n);
+  for (int k = 0; k < n; ++k) {
     const auto& s = st(k, x);
-    dvy += c[k] * s.position(y_);
-    s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
-    if (momentum_) {
-      dvx += c[k] * s.position(x_);
+    if (w_.cy[k] != 0) {
+      dvy += w_.cy[k] * s.position(y_);
+      s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
+    }
+    if (momentum_ && w_.cx[k] != 0) {
+      dvx += w_.cx[k] * s.position(x_);
       s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx[k]);
     }
   }
-  const auto& s2 = st(2, x);
-  const collision::DistanceResult r = collision::frameDistance(s2, x_, y_);
-  const Eigen::MatrixXd Jn = normalJacobian(s2, x_, y_);
+  const auto& sc = st(kc, x);
+  const collision::DistanceResult r = collision::frameDistance(sc, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(sc, x_, y_);
   const double lambda = x[variables()[extraCol(0)]];
   const Eigen::Vector3d R = my_ * dvy;
   const Eigen::Vector3d dir = R + lambda * r.normal;
@@ -174,31 +192,34 @@ void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   // Rows: P (R + lambda c) [and P (m_x dv_x + R)], P = identity or the support's plane axes.
   Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
   int rows = 3;
-  std::vector<Eigen::MatrixXd> JP;  // d(P row i)/dq at slice t
+  std::vector<Eigen::MatrixXd> JP;  // d(P row i)/dq at the contact slice
   if (support_ >= 0) {
     rows = 2;
-    P.row(0) = s2.rotation(support_).col(0).transpose();
-    P.row(1) = s2.rotation(support_).col(1).transpose();
+    P.row(0) = sc.rotation(support_).col(0).transpose();
+    P.row(1) = sc.rotation(support_).col(1).transpose();
     JP.resize(2);
-    s2.jacobianVector(support_, Eigen::Vector3d::UnitX(), JP[0]);
-    s2.jacobianVector(support_, Eigen::Vector3d::UnitY(), JP[1]);
+    sc.jacobianVector(support_, Eigen::Vector3d::UnitX(), JP[0]);
+    sc.jacobianVector(support_, Eigen::Vector3d::UnitY(), JP[1]);
   }
   const Eigen::Vector3d mom = mx_ * dvx + R;
   for (int i = 0; i < rows; ++i) {
     v[i] = P.row(i).dot(dir);
     if (momentum_) v[rows + i] = P.row(i).dot(mom);
   }
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::MatrixXd dR = my_ * c[k] * Jy[k];
-    addBlock(J, 0, k, P.topRows(rows) * dR);
-    if (momentum_) addBlock(J, rows, k, P.topRows(rows) * (dR + mx_ * c[k] * Jx[k]));
+  for (int k = 0; k < n; ++k) {
+    if (w_.cy[k] != 0) {
+      const Eigen::MatrixXd dR = my_ * w_.cy[k] * Jy[k];
+      addBlock(J, 0, k, P.topRows(rows) * dR);
+      if (momentum_) addBlock(J, rows, k, P.topRows(rows) * dR);
+    }
+    if (momentum_ && w_.cx[k] != 0) addBlock(J, rows, k, P.topRows(rows) * (mx_ * w_.cx[k] * Jx[k]));
   }
-  addBlock(J, 0, 2, lambda * P.topRows(rows) * Jn);
+  addBlock(J, 0, kc, lambda * P.topRows(rows) * Jn);
   for (int i = 0; i < rows; ++i) J(i, extraCol(0)) += P.row(i).dot(r.normal);
   if (support_ >= 0) {
     for (int i = 0; i < 2; ++i) {
-      addBlock(J, i, 2, dir.transpose() * JP[i]);
-      if (momentum_) addBlock(J, rows + i, 2, mom.transpose() * JP[i]);
+      addBlock(J, i, kc, dir.transpose() * JP[i]);
+      if (momentum_) addBlock(J, rows + i, kc, mom.transpose() * JP[i]);
     }
   }
 }

@@ -63,10 +63,13 @@ struct PathOptions {
     s.stallConstraintTolerance = 1e-4;
     return s;
   }
-  /// Add the curvature of the equality constraints that depend on robot joints (central
-  /// differences of J^T lambda: the robot kinematics' second derivatives) to the
-  /// Gauss-Newton Hessian; distances always contribute their analytic convex part.
-  bool numericCurvature = false;
+  /// Add the curvature of every nonlinear constraint (equalities, and inequalities with a
+  /// non-negligible multiplier) to the Gauss-Newton Hessian of the costs, by central
+  /// differences of J^T lambda over the term's columns: Ipopt then takes Newton steps on
+  /// the Lagrangian. Without it distances contribute only their analytic convex part and
+  /// Ipopt, missing lambda * (second derivatives of the kinematics), tends to cycle next to
+  /// a feasible point (measured in docs/pathopt.md).
+  bool numericCurvature = true;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -43,8 +44,7 @@ struct PathProblem::Impl {
         constantViolation += kind == TermKind::kEquality ? std::abs(v[i]) : std::max(0.0, v[i]);
       return;
     }
-    if (kind == TermKind::kEquality && options.numericCurvature && !term->hasCurvature() &&
-        term->dependsOnRobot())
+    if (kind != TermKind::kCost && options.numericCurvature && !term->isLinear())
       term->enableNumericCurvature(true);
     problem.addTerm(term, kind);
     groups.push_back(term->group());
@@ -87,6 +87,7 @@ struct PathProblem::Impl {
   void addEffectTerms();
   void addCollisionTerms();
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
+  std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
   bool projectableToP1(const ConstraintEffect& c) const;
 };
 
@@ -106,15 +107,41 @@ void PathProblem::Impl::addVariables() {
     }
     x0.segment(layout.varOffset[t], s.numQ()) = model.configQ0[layout.epoch[t]];
   }
-  if (isP3()) {
-    for (int j = 0; j < model.numSteps; ++j)
-      for (const auto& c : model.constraints[j])
-        if (c.predicate == Predicate::kImpulse) {
-          lambdaVars.push_back(problem.addVariable("impulse" + std::to_string(j), 0.0));
-          x0.conservativeResize(x0.size() + 1);
-          x0[x0.size() - 1] = 0.0;
+  for (int j = 0; j < model.numSteps; ++j)
+    for (const auto& c : model.constraints[j])
+      if (c.predicate == Predicate::kImpulse) {
+        if (!impulseWindow(c)) {
+          lambdaVars.push_back(-1);
+          continue;
         }
-  }
+        lambdaVars.push_back(problem.addVariable("impulse" + std::to_string(j), 0.0));
+        x0.conservativeResize(x0.size() + 1);
+        x0[x0.size() - 1] = 0.0;
+      }
+}
+
+std::optional<internal::ImpulseWindow> PathProblem::Impl::impulseWindow(
+    const ConstraintEffect& c) const {
+  const int s = layout.switchSlice[c.step];
+  if (s < 0 || layout.level == BoundLevel::kPose) return std::nullopt;
+  if (isP3()) return internal::ImpulseWindow::path(s, layout.dt);
+  // P2: the struck object's velocity just after the hit from its keyframes at the hit and
+  // before the next switch, when it rested before and flies or slides in between (a
+  // ballistic arc or a constant-velocity slide between them): the exchange's direction,
+  // which decides on which side the striker must meet it, is then checked already at P2.
+  const int y = c.frames[1];
+  if (s < 1 || s + 1 >= layout.numSlices || layout.epoch[s + 1] != layout.epoch[s]) return std::nullopt;
+  const ModeKind before = mode(s - 1, y).kind, after = mode(s, y).kind;
+  if (before != ModeKind::kStable || (after != ModeKind::kFree && after != ModeKind::kSlide))
+    return std::nullopt;
+  const double T = layout.time[s + 1] - layout.time[s];
+  internal::ImpulseWindow w;
+  w.slices = {s, s + 1};
+  w.contact = 0;
+  w.cy = {-1.0 / T, 1.0 / T};
+  w.cx = {0.0, 0.0};
+  if (after == ModeKind::kFree) w.constY = Eigen::Vector3d(0, 0, 0.5 * options.gravity * T);
+  return w;
 }
 
 void PathProblem::Impl::addCosts() {
@@ -277,14 +304,6 @@ void PathProblem::Impl::addEffectTerms() {
             add(std::make_shared<internal::Above>(*ctx, t, a, b, options.aboveMargin), TermKind::kInequality);
             break;
           case Predicate::kImpulse: {
-            if (!isP3()) break;
-            const int before = t - 1;
-            const FrameMode& mx = mode(before, model.configs[ctx->epoch(before)].bodyRoot(a));
-            const FrameMode& mxa = mode(before, a);
-            const bool dynamic = mx.kind == ModeKind::kFree || mx.kind == ModeKind::kSlide ||
-                                 mxa.kind == ModeKind::kFree || mxa.kind == ModeKind::kSlide;
-            const FrameMode& my = mode(t, b);
-            const int support = my.kind == ModeKind::kSlide ? my.parent : -1;
             int lambda = -1;
             int count = 0;
             for (int jj = 0; jj <= j; ++jj)
@@ -293,7 +312,16 @@ void PathProblem::Impl::addEffectTerms() {
                   if (&cc == &c) lambda = lambdaVars[count];
                   ++count;
                 }
-            add(std::make_shared<internal::Impulse>(*ctx, t, a, b, lambda,
+            auto window = impulseWindow(c);
+            if (!window || lambda < 0) break;
+            const int before = t - 1;
+            const FrameMode& mx = mode(before, model.configs[ctx->epoch(before)].bodyRoot(a));
+            const FrameMode& mxa = mode(before, a);
+            const bool dynamic = isP3() && (mx.kind == ModeKind::kFree || mx.kind == ModeKind::kSlide ||
+                                            mxa.kind == ModeKind::kFree || mxa.kind == ModeKind::kSlide);
+            const FrameMode& my = mode(t, b);
+            const int support = my.kind == ModeKind::kSlide ? my.parent : -1;
+            add(std::make_shared<internal::Impulse>(*ctx, *window, a, b, lambda,
                                                     dynamic ? bodyMass(t, a) : 0.0, bodyMass(t, b),
                                                     dynamic, support),
                 TermKind::kEquality);
@@ -389,7 +417,10 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
         if (!robot.count(i)) vars.push_back(layout.varOffset[t] + i);
       regularise(vars);
     }
-    regularise(lambdaVars);
+    std::vector<int> lambdas;
+    for (int v : lambdaVars)
+      if (v >= 0) lambdas.push_back(v);
+    regularise(lambdas);
   }
   addModeTerms();
   addEffectTerms();
@@ -465,6 +496,15 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
       const double t0 = keys.front().first, t1 = keys.back().first;
       const double a = t1 > t0 ? std::clamp((time - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
       q = (1 - a) * keys.front().second + a * keys.back().second;
+      // Objects in free flight between the keyframes follow the ballistic arc through both
+      // (the straight line plus the gravity sag), so P3 starts on its dynamics.
+      const auto& cfg = I.ctx->config(t);
+      for (int f = 0; f < cfg.numFrames(); ++f) {
+        if (I.mode(t, f).kind != ModeKind::kFree || cfg.qStart(f) < 0) continue;
+        if (cfg.frame(f).joint.type != geometry::JointType::kFree || cfg.frame(f).parent >= 0) continue;
+        const double tc = std::clamp(time, t0, t1);
+        q[cfg.qStart(f) + 2] += 0.5 * I.options.gravity * (tc - t0) * (t1 - tc);
+      }
     }
     (void)K;
     x.segment(I.layout.varOffset[t], n) = q;

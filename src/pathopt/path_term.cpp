@@ -1,6 +1,7 @@
 #include "pathopt/path_term.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace corvid::pathopt::internal {
@@ -78,41 +79,32 @@ void PathTerm::evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> va
   compute(x, value, jacobian);
 }
 
-bool PathTerm::dependsOnRobot() const {
-  const auto& rq = ctx_.model().robotQ;
-  for (int col : columns_) {
-    for (size_t k = 0; k < slices_.size(); ++k) {
-      if (colOffset_[k] < 0) continue;
-      const int local = col - colOffset_[k];
-      if (local >= 0 && local < ctx_.numQ(slices_[k]) &&
-          std::find(rq.begin(), rq.end(), local) != rq.end())
-        return true;
-    }
-  }
-  return false;
-}
-
 void PathTerm::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                             Eigen::Ref<Eigen::MatrixXd> H) const {
+  // Inactive inequalities (and satisfied equalities far from binding) carry multipliers at
+  // the barrier's scale: their curvature is not worth an evaluation per column.
+  if (weights.size() == 0 || weights.cwiseAbs().maxCoeff() < 1e-9) return;
   std::vector<int> cols = columns_;
   std::sort(cols.begin(), cols.end());
   cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
   const int nv = static_cast<int>(vars_.size());
   Eigen::VectorXd v(dim_);
-  Eigen::MatrixXd Jp(dim_, nv), Jm(dim_, nv);
+  Eigen::MatrixXd J0 = Eigen::MatrixXd::Zero(dim_, nv), Jp(dim_, nv);
+  compute(x, v, J0);
+  const Eigen::VectorXd g0 = J0.transpose() * weights;
+  // Forward differences of J^T w: one evaluation per column (central ones cost two and
+  // gain nothing that matters for a Hessian approximation); the step balances truncation
+  // against the rounding of the Jacobian entries.
   Eigen::VectorXd xp = x;
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(cols.size(), cols.size());
-  const double h = 1e-6;
   for (size_t i = 0; i < cols.size(); ++i) {
     const int var = vars_[cols[i]];
+    const double h = 1e-7 * std::max(1.0, std::abs(x[var]));
     xp[var] = x[var] + h;
     Jp.setZero();
     compute(xp, v, Jp);
-    xp[var] = x[var] - h;
-    Jm.setZero();
-    compute(xp, v, Jm);
     xp[var] = x[var];
-    const Eigen::VectorXd dg = (Jp - Jm).transpose() * weights / (2 * h);
+    const Eigen::VectorXd dg = (Jp.transpose() * weights - g0) / h;
     for (size_t k = 0; k < cols.size(); ++k) D(k, i) = dg[cols[k]];
   }
   for (size_t i = 0; i < cols.size(); ++i)

@@ -62,9 +62,9 @@ class PathTerm : public optim::Term {
   /// declared columns (2 evaluations per column).
   void enableNumericCurvature(bool on) { numericCurvature_ = on; }
   bool hasCurvature() const override { return numericCurvature_; }
-  /// Whether a declared column is a robot joint of its slice (the term then inherits the
-  /// curvature of the robot's kinematics).
-  bool dependsOnRobot() const;
+  bool numericCurvatureEnabled() const { return numericCurvature_; }
+  /// True when every row is linear in the variables (no curvature to add).
+  virtual bool isLinear() const { return false; }
   void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                     Eigen::Ref<Eigen::MatrixXd> H) const override;
 
