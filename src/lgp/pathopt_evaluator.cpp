@@ -69,7 +69,9 @@ Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton&
   for (int f = 0; f < scene.numFrames(); ++f) {
     const geometry::Frame& fr = scene.frame(f);
     bool gripper = fr.hasRole(geometry::kRoleGripper);
-    if (!gripper && (fr.hasRole(geometry::kRoleRobot) || !fr.shape.hasGeometry())) continue;
+    bool robot = !gripper && fr.hasRole(geometry::kRoleRobot);
+    // Robot links with a shape are kept (role "robot") so that viewers can draw the arms.
+    if (!gripper && !fr.shape.hasGeometry()) continue;
     TrajectoryFrame out;
     out.name = fr.name;
     out.shape = fr.shape.hasGeometry() ? geometry::shapeTypeName(fr.shape.type) : "sphere";
@@ -77,7 +79,8 @@ Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton&
     out.radius = fr.shape.radius;
     out.mass = fr.mass;
     out.color = {fr.colour[0], fr.colour[1], fr.colour[2], fr.colour[3]};
-    out.role = gripper ? "gripper"
+    out.role = gripper                              ? "gripper"
+               : robot                              ? "robot"
                : fr.hasRole(geometry::kRoleObject) ? "object"
                                                    : "fixed";
     bool hasModes = false;
@@ -89,7 +92,7 @@ Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton&
       hasModes = hasModes || !m.empty();
       out.modes.push_back(m);
     }
-    if (!hasModes || gripper) out.modes.clear();
+    if (!hasModes || gripper || robot) out.modes.clear();
     // Gripper frames are points for collision purposes; keep their geometry if any.
     t.frames.push_back(std::move(out));
   }

@@ -23,7 +23,7 @@ struct TrajectoryFrame {
   double radius = 0;          ///< sphere-swept radius, metres
   double mass = 0;            ///< kg; 0 for frames without mass
   std::vector<double> color;  ///< RGB(A) in [0, 1]
-  std::string role;           ///< "gripper", "object" (movable) or "fixed"
+  std::string role;           ///< "gripper", "robot" (a link's shape), "object" (movable) or "fixed"
   std::vector<Pose> poses;    ///< one per slice
   /// One per slice for movable objects: "stable:PARENT", "free", "slide:SUPPORT",
   /// "push:SUPPORT"; empty for other frames.

@@ -252,7 +252,8 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     update(momentum, balance.norm(), im.a + "->" + im.b + " at slice " + std::to_string(s));
   }
 
-  // Interpenetration between frames that are not grippers (their frames are grasp centres),
+  // Interpenetration between frames that are not grippers (their frames are grasp centres)
+  // nor robot links (the path optimiser's collision terms cover them, with its exclusions),
   // not in a commanded contact at that slice, and not overlapping by design (already at the
   // first slice, e.g. a hook's tip fixed into its stick, a bucket set into the table).
   std::set<std::pair<std::size_t, std::size_t>> byDesign;
@@ -264,10 +265,10 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   for (int s = 0; s < t.slices; ++s) {
     for (std::size_t i = 0; i < t.frames.size(); ++i) {
       const auto& a = t.frames[i];
-      if (a.role == "gripper") continue;
+      if (a.role == "gripper" || a.role == "robot") continue;
       for (std::size_t j = i + 1; j < t.frames.size(); ++j) {
         const auto& b = t.frames[j];
-        if (b.role == "gripper" || byDesign.count({i, j})) continue;
+        if (b.role == "gripper" || b.role == "robot" || byDesign.count({i, j})) continue;
         if (a.modes.empty() && b.modes.empty()) continue;
         if (contacts.count(s) && contacts[s].count({a.name, b.name})) continue;
         double d = frameSignedDistance(a, a.poses[s], b, b.poses[s]);
