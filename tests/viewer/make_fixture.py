@@ -1,14 +1,17 @@
 #!/usr/bin/python3
-"""Writes ball_throw.trajectory.json: a corvid-trajectory/1 document of a ball carried by a
-gripper for 6 slices, then thrown: free flight under gravity, integrated exactly
-(x(t) = x0 + v t, z(t) = z0 + vz t - g t^2 / 2) until it lands in a bucket. Used by the
-viewer tests; run again to regenerate."""
+"""Writes ball_throw.trajectory.json: a hand-made corvid-trajectory/1 document in the layout
+corvid writes (each skeleton switch at the end of its action's motion): a gripper moves down
+to a ball resting on the table (slices 0-4, grasp at 4), carries it (to the release at 10),
+and the ball flies under gravity, integrated exactly (x(t) = x0 + vx t, z(t) = z0 + vz t -
+g t^2 / 2), until it lands in a bucket at the last slice (sit at 23). Its shapes cover all
+the viewer draws: ssBox, capsule, sphere, cylinder and mesh. Used by the viewer tests; run
+again to regenerate."""
 import json
 import math
 import os
 import sys
 
-dt, g, slices, release = 0.05, 9.81, 24, 6
+dt, g, slices, grasp, release = 0.05, 9.81, 24, 4, 10
 identity = [1.0, 0.0, 0.0, 0.0]
 
 
@@ -17,11 +20,17 @@ def pose(x, y, z, q=identity):
 
 
 gripper, ball, modes = [], [], []
-x0, z0, vx, vz = -0.6, 0.9, 1.1, 4.0
+x0, z0, vx, vz = -0.6, 0.9, 1.1, 3.0
+start = (x0 - 0.3, z0 - 0.2)  # the ball on the table, where the gripper takes it
 for k in range(slices):
-    if k <= release:
-        s = k / release
-        gx, gz = x0 - 0.3 + 0.3 * s, z0 - 0.1 + 0.1 * s
+    if k <= grasp:
+        s = k / grasp
+        gripper.append(pose(start[0], 0.0, start[1] + 0.09 + 0.3 * (1 - s)))
+        ball.append(pose(start[0], 0.0, start[1]))
+        modes.append("stable:table" if k < grasp else "stable:gripper")
+    elif k <= release:
+        s = (k - grasp) / (release - grasp)
+        gx, gz = start[0] + (x0 - start[0]) * s, start[1] + (z0 - start[1]) * s
         gripper.append(pose(gx, 0.0, gz + 0.09))
         ball.append(pose(gx, 0.0, gz))
         modes.append("stable:gripper")
@@ -29,7 +38,7 @@ for k in range(slices):
         t = (k - release) * dt
         gripper.append(pose(x0, 0.0, z0 + 0.09))
         ball.append(pose(x0 + vx * t, 0.0, z0 + vz * t - 0.5 * g * t * t))
-        modes.append("free")
+        modes.append("free" if k < slices - 1 else "stable:bucket")
 half = math.sqrt(0.5)
 frames = [
     {"name": "table", "shape": "ssBox", "size": [2.0, 1.2, 0.1], "radius": 0.02, "mass": 0.0,
@@ -50,8 +59,9 @@ frames = [
 doc = {
     "format": "corvid-trajectory/1", "dt": dt, "gravity": [0.0, 0.0, -g], "slices": slices,
     "skeleton": [
-        {"action": "grasp", "args": ["gripper", "ball"], "slice": 0, "effects": []},
+        {"action": "grasp", "args": ["gripper", "ball"], "slice": grasp, "effects": []},
         {"action": "throw", "args": ["gripper", "ball"], "slice": release, "effects": []},
+        {"action": "sit", "args": ["ball", "bucket"], "slice": slices - 1, "effects": []},
     ],
     "frames": frames, "cost": 1.25, "violation": {"eq": 0.0, "ineq": 0.0},
     "goal": [{"literal": "(inside ball bucket)", "predicate": "inside",

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Tests of `corvid view` in headless Chromium: the page is self-contained, loads without
 errors, highlights the current action, opens at #t=F, screenshots at two times differ where
-the ball moved and nowhere much else, and the gallery lists every solution of a run.
+the ball moved and nowhere much else, and the gallery lists every solution of a run. Two
+trajectories: a hand-made one with every shape type (ball_throw, make_fixture.py) and a real
+one written by `corvid solve` for RSS'18 puzzle 4 (p4_throw: the two-arm robot throws the
+blue ball into the bucket; make_real_fixture.sh regenerates it).
 
 Environment: CORVID (the corvid executable; default build*/bin/corvid), CHROMIUM (default
 chromium on PATH). Standalone: CORVID=build/bin/corvid /usr/bin/python3 tests/viewer/test_viewer.py
@@ -26,6 +29,7 @@ import numpy  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 FIXTURE = os.path.join(HERE, "ball_throw.trajectory.json")
+REAL = os.path.join(HERE, "p4_throw.trajectory.json")
 
 
 def corvid():
@@ -73,9 +77,13 @@ class Viewer(unittest.TestCase):
         cls.gallery_view = subprocess.run([corvid(), "view", cls.run_dir], capture_output=True,
                                           text=True, timeout=60)
         cls.gallery = os.path.join(cls.run_dir, "gallery.html")
+        cls.real_page = os.path.join(cls.dir, "p4.html")
+        cls.real_view = subprocess.run([corvid(), "view", REAL, "-o", cls.real_page],
+                                       capture_output=True, text=True, timeout=60)
         sessions = {"early": (cls.page, "t=0.1"), "late": (cls.page, "t=0.9"),
-                    "gallery": (cls.gallery, "s=1&t=0.5")}
-        with concurrent.futures.ThreadPoolExecutor(len(sessions)) as pool:
+                    "gallery": (cls.gallery, "s=1&t=0.5"),
+                    "p4-early": (cls.real_page, "t=0.2"), "p4-late": (cls.real_page, "t=0.8")}
+        with concurrent.futures.ThreadPoolExecutor(3) as pool:
             futures = {k: pool.submit(cls.browse, page, fragment, k)
                        for k, (page, fragment) in sessions.items()}
             cls.sessions = {k: f.result() for k, f in futures.items()}
@@ -119,9 +127,11 @@ class Viewer(unittest.TestCase):
         self.assertEqual(html.count("</script>"), 2)  # the data and the bundle, nothing else
 
     def test_loads_and_highlights_the_current_action(self):
+        # An action's block ends at its switch: at t = 0.1 the gripper moves down to the ball
+        # (grasp at slice 4 of 23), at t = 0.9 the ball flies to the bucket (sit at 23).
         for name, time, action, mode in (("early", "0.1000", "(grasp gripper ball)",
-                                          "stable:gripper"),
-                                         ("late", "0.9000", "(throw gripper ball)", "free")):
+                                          "stable:table"),
+                                         ("late", "0.9000", "(sit ball bucket)", "free")):
             dom, _ = self.session(name)
             attrs = self.body(dom)
             self.assertNotIn("error", attrs, attrs.get("error"))
@@ -152,6 +162,53 @@ class Viewer(unittest.TestCase):
         changed = numpy.abs(early[scene] - late[scene]).max(axis=2) > 0.1
         self.assertGreater(changed.sum(), 2 * min(n0, n1))
         self.assertLess(changed.mean(), 0.05)  # the table, bucket and wall stayed put
+
+    def test_real_p4_trajectory(self):
+        """corvid's own p4 solution: the approach to the ball at t = 0.2 (slice 14; grasp at
+        19), the ball's flight at t = 0.8 (slice 55; thrown at 39, lands at 59)."""
+        self.assertEqual(self.real_view.returncode, 0, self.real_view.stderr)
+        for name, time, action, mode in (("p4-early", "0.2000", "(grasp gripperL blueBall)",
+                                          "stable:world"),
+                                         ("p4-late", "0.8000", "(sit blueBall bucket)", "free")):
+            dom, _ = self.session(name)
+            attrs = self.body(dom)
+            self.assertNotIn("error", attrs, attrs.get("error"))
+            self.assertEqual(attrs.get("ready"), "1")
+            self.assertEqual(attrs.get("time"), time)
+            current = re.findall(r'<div class="step current"[^>]*>([^<]*)</div>', dom)
+            self.assertEqual(current, [action])
+            self.assertIn("blueBall: " + mode, dom)
+            self.assertIn("stick: stable:world", dom)
+
+    def test_real_p4_screenshots(self):
+        """The scene's colours are where they belong and the blue ball moved on screen."""
+        _, early = self.session("p4-early")
+        _, late = self.session("p4-late")
+        self.assertEqual(early.shape, late.shape)
+        scene = slice(40, int(early.shape[0] * 0.8))
+
+        def count(img):
+            px = img[scene]
+            r, g, b = px[:, :, 0], px[:, :, 1], px[:, :, 2]
+            blue = (b > 0.5) & (r < 0.35) & (g < 0.45)           # the ball (0.1, 0.2, 0.9)
+            green = (g > 0.5) & (r < 0.45) & (b < 0.45)          # the bucket (0.1, 0.7, 0.2)
+            spread = px.max(axis=2) - px.min(axis=2)
+            # The robot's links (grey 0.7, shaded); the floor grid is lighter than 0.6.
+            grey = (px.max(axis=2) < 0.6) & (px.min(axis=2) > 0.3) & (spread < 0.03)
+            ys, xs = numpy.nonzero(blue)
+            return blue.sum(), green.sum(), grey.sum(), numpy.array([xs.mean(), ys.mean()])
+
+        b0, g0, k0, at0 = count(early)
+        b1, g1, k1, at1 = count(late)
+        print("p4: ball %d px at %s and %d px at %s; bucket %d/%d px; robot %d/%d px"
+              % (b0, at0.round(), b1, at1.round(), g0, g1, k0, k1))
+        self.assertGreater(min(b0, b1), 40)      # about 90 and 150 px at 720 x 480
+        self.assertGreater(min(g0, g1), 500)     # about 1400 px, the same at both times
+        self.assertLess(abs(g0 - g1), 0.1 * g0)
+        self.assertGreater(min(k0, k1), 1000)    # about 2000 px; without the links 400
+        self.assertGreater(numpy.hypot(*(at1 - at0)), 30)  # about 70 px
+        changed = numpy.abs(early[scene] - late[scene]).max(axis=2) > 0.1
+        self.assertLess(changed.mean(), 0.08)    # the arm and the ball moved, little else
 
     def test_gallery_of_a_run(self):
         self.assertEqual(self.gallery_view.returncode, 0, self.gallery_view.stderr)

@@ -35,11 +35,17 @@ function colourOf(c) {
   return { colour: new THREE.Color(c[0] * scale, c[1] * scale, c[2] * scale), opacity };
 }
 
+// A gripper frame is a grasp centre, a point: a small marker, so that it does not hide
+// what it holds.
+const GRIPPER_MARKER_RADIUS = 0.015;
+
 // Shapes are centred on their frame; capsules and cylinders run along z; `size` is the full
 // outer extent, radius included (geometry/shape.hpp): capsule (2r, 2r, L + 2r).
 function geometryOf(frame) {
   const s = frame.size || [];
   const r = frame.radius || 0;
+  if (frame.role === 'gripper' && !(r > 0) && !s.some((x) => x > 0))
+    return new THREE.SphereGeometry(GRIPPER_MARKER_RADIUS, 16, 8);
   switch (frame.shape) {
     case 'sphere':
       return new THREE.SphereGeometry(r || (s[0] || 0.1) / 2, 32, 16);
@@ -96,6 +102,8 @@ class Viewer {
       throw new Error('WebGL is not available in this browser: ' + e.message);
     }
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.shadowMap.enabled = true;
+    this.renderer.shadowMap.type = THREE.PCFSoftShadowMap;
     container.appendChild(this.renderer.domElement);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 200);
     this.camera.up.set(0, 0, 1);
@@ -123,15 +131,12 @@ class Viewer {
   load(traj) {
     if (traj.format !== 'corvid-trajectory/1') throw new Error('not a corvid-trajectory/1 document');
     this.traj = traj;
+    this.resize();  // the gallery list may have narrowed the view since the last call
     this.scene.clear();
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-    sun.position.set(2, -3, 5);
-    this.scene.add(sun);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.5));
     this.slices = Math.max(1, traj.slices || 1);
     this.duration = (this.slices - 1) * (traj.dt || 0.1);
     this.objects = [];
-    const box = new THREE.Box3();
     for (const frame of traj.frames || []) {
       if (!frame.poses || !frame.poses.length) continue;
       const { colour, opacity } = colourOf(frame.color);
@@ -140,52 +145,194 @@ class Viewer {
       });
       const mesh = new THREE.Mesh(geometryOf(frame), material);
       mesh.name = frame.name;
+      mesh.castShadow = frame.role !== 'gripper';
+      mesh.receiveShadow = true;
       this.scene.add(mesh);
       this.objects.push({ mesh, frame });
-      for (const p of frame.poses) box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
     }
-    if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = Math.max(box.getSize(new THREE.Vector3()).length(), 0.5);
-    const grid = new THREE.GridHelper(Math.ceil(size * 2), Math.ceil(size * 2) * 4, 0xa0a4aa, 0xd0d3d8);
+    const focus = this.focusBox();
+    this.addTrails();
+    const centre = focus.getCenter(new THREE.Vector3());
+    const radius = Math.max(focus.getBoundingSphere(new THREE.Sphere()).radius, 0.3);
+    const everything = this.sceneBox();
+    const floor = Math.min(0, everything.min.z);
+    const extent = Math.max(everything.getSize(new THREE.Vector3()).length(), 2 * radius);
+    const cells = Math.ceil(extent * 1.5);
+    const grid = new THREE.GridHelper(cells, cells * 4, 0xa0a4aa, 0xd0d3d8);
     grid.rotateX(Math.PI / 2);
-    grid.position.set(centre.x, centre.y, box.min.z - 0.001);
+    grid.position.set(centre.x, centre.y, floor - 0.001);
     this.scene.add(grid);
-    this.camera.near = size / 200;
-    this.camera.far = size * 50;
-    this.camera.position.set(centre.x + 0.7 * size, centre.y - 1.05 * size, centre.z + 0.65 * size);
-    this.controls.target.copy(centre);
-    this.camera.updateProjectionMatrix();
-    this.controls.update();
+    this.addSun(centre, extent);
+    this.frameCamera(focus, radius, extent);
     this.buildTimeline();
   }
 
+  // From the front right, a little above: centred on what matters and as close as keeps it
+  // inside 90 % of the picture (the corners of each shape's box over the motion, which fit
+  // much tighter than one box or sphere around everything).
+  frameCamera(focus, radius, extent) {
+    const points = this.focusPoints;
+    const centre = focus.getCenter(new THREE.Vector3());
+    const direction = new THREE.Vector3(1.0, -0.9, 0.75).normalize();
+    const fov = THREE.MathUtils.degToRad(this.camera.fov);
+    const tan = Math.tan(fov / 2);
+    let distance = radius / Math.sin(fov / 2);
+    const ndc = new THREE.Vector3();
+    const right = new THREE.Vector3();
+    const up = new THREE.Vector3();
+    for (let iteration = 0; iteration < 8; ++iteration) {
+      this.camera.position.copy(centre).addScaledVector(direction, distance);
+      this.camera.lookAt(centre);
+      this.camera.near = distance / 100;
+      this.camera.far = distance * 20 + extent * 4;
+      this.camera.updateProjectionMatrix();
+      this.camera.updateMatrixWorld(true);
+      let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
+      for (const p of points) {
+        ndc.copy(p).project(this.camera);
+        x0 = Math.min(x0, ndc.x); x1 = Math.max(x1, ndc.x);
+        y0 = Math.min(y0, ndc.y); y1 = Math.max(y1, ndc.y);
+      }
+      if (!(x1 > x0) || !(y1 > y0)) break;
+      right.setFromMatrixColumn(this.camera.matrixWorld, 0);
+      up.setFromMatrixColumn(this.camera.matrixWorld, 1);
+      centre.addScaledVector(right, 0.5 * (x0 + x1) * distance * tan * this.camera.aspect);
+      centre.addScaledVector(up, 0.5 * (y0 + y1) * distance * tan);
+      const worst = Math.max((x1 - x0) / 2, (y1 - y0) / 2);
+      distance *= Math.max(0.5, Math.min(2, worst / 0.9));
+    }
+    this.camera.position.copy(centre).addScaledVector(direction, distance);
+    this.controls.target.copy(centre);
+    this.controls.update();
+  }
+
+  // The bounding box of every shape over the motion (sampled slices), for the floor and the
+  // shadow camera.
+  sceneBox() {
+    const box = new THREE.Box3();
+    for (const u of this.sampleSlices()) {
+      for (const { mesh, frame } of this.objects) {
+        applyPose(mesh, frame.poses, u);
+        mesh.updateMatrixWorld(true);
+        box.expandByObject(mesh);
+      }
+    }
+    if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
+    return box;
+  }
+
+  // What the camera frames: the shapes of everything that moves (robot, grippers, objects)
+  // over the motion and of small fixed frames (targets such as a bucket), and where large
+  // fixed frames are (their origins, not their extents: a 2 m x 3 m table would otherwise
+  // shrink the robot and the objects to a corner).
+  focusBox() {
+    const box = new THREE.Box3();
+    const part = new THREE.Box3();
+    this.focusPoints = [];
+    for (const u of this.sampleSlices()) {
+      for (const { mesh, frame } of this.objects) {
+        const size = frame.size || [];
+        const large = Math.hypot(size[0] || 0, size[1] || 0, size[2] || 0) > 1;
+        if (frame.role === 'fixed' && large) {
+          const p = frame.poses[Math.min(frame.poses.length - 1, Math.round(u))];
+          const point = new THREE.Vector3(p[0], p[1], p[2]);
+          box.expandByPoint(point);
+          this.focusPoints.push(point);
+          continue;
+        }
+        applyPose(mesh, frame.poses, u);
+        mesh.updateMatrixWorld(true);
+        part.setFromObject(mesh);
+        box.union(part);
+        for (const x of [part.min.x, part.max.x])
+          for (const y of [part.min.y, part.max.y])
+            for (const z of [part.min.z, part.max.z]) this.focusPoints.push(new THREE.Vector3(x, y, z));
+      }
+    }
+    if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
+    return box;
+  }
+
+  sampleSlices() {
+    const n = Math.min(this.slices, 24);
+    const out = [];
+    for (let k = 0; k < n; ++k) out.push(n > 1 ? (k * (this.slices - 1)) / (n - 1) : 0);
+    return out;
+  }
+
+  // The path of every object that moves, as a dashed line in its colour: where a thrown
+  // ball flies, whatever the moment shown.
+  addTrails() {
+    for (const { frame } of this.objects) {
+      if (frame.role !== 'object') continue;
+      const pts = frame.poses.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
+      let travel = 0;
+      for (let k = 1; k < pts.length; ++k) travel += pts[k].distanceTo(pts[k - 1]);
+      if (travel < 0.01) continue;
+      const { colour } = colourOf(frame.color);
+      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts),
+        new THREE.LineDashedMaterial({ color: colour, dashSize: 0.03, gapSize: 0.02,
+                                       transparent: true, opacity: 0.7 }));
+      line.computeLineDistances();
+      line.name = frame.name + ' path';
+      this.scene.add(line);
+    }
+  }
+
+  addSun(centre, extent) {
+    const sun = new THREE.DirectionalLight(0xffffff, 1.7);
+    sun.position.set(centre.x + 0.3 * extent, centre.y - 0.5 * extent, centre.z + 1.2 * extent);
+    sun.target.position.copy(centre);
+    sun.castShadow = true;
+    sun.shadow.mapSize.set(2048, 2048);
+    const cam = sun.shadow.camera;
+    cam.left = cam.bottom = -extent / 2;
+    cam.right = cam.top = extent / 2;
+    cam.near = 0.01;
+    cam.far = 3 * extent;
+    sun.shadow.bias = -0.0005;
+    this.scene.add(sun);
+    this.scene.add(sun.target);
+  }
+
+  // Action k is the motion from the previous switch (or the start) up to its own switch, at
+  // which its kinematic change happens: (grasp ...) is the approach ending in the grasp,
+  // (throw ...) the swing ending in the release, (sit ...) the flight ending on the support.
+  // After the last switch the motion rests: a grey block, no action.
   buildTimeline() {
     const bar = $('timeline');
     bar.textContent = '';
     this.steps = [...(this.traj.skeleton || [])].sort((a, b) => a.slice - b.slice);
     const last = Math.max(1, this.slices - 1);
-    this.stepEls = this.steps.map((step, k) => {
+    const block = (from, to, text, cls) => {
       const el = document.createElement('div');
-      el.className = 'step';
-      const end = k + 1 < this.steps.length ? this.steps[k + 1].slice : last;
-      el.style.left = (100 * step.slice / last) + '%';
-      el.style.width = Math.max(0.5, 100 * (end - step.slice) / last) + '%';
-      el.textContent = '(' + [step.action, ...(step.args || [])].join(' ') + ')';
-      el.title = el.textContent + ' at slice ' + step.slice;
-      el.addEventListener('click', () => { this.pause(); this.seek(step.slice); });
+      el.className = cls;
+      el.style.left = (100 * from / last) + '%';
+      el.style.width = Math.max(0.5, 100 * (to - from) / last) + '%';
+      el.textContent = text;
       bar.appendChild(el);
       return el;
+    };
+    this.stepEls = this.steps.map((step, k) => {
+      const from = k > 0 ? this.steps[k - 1].slice : 0;
+      const text = '(' + [step.action, ...(step.args || [])].join(' ') + ')';
+      const el = block(from, step.slice, text, 'step');
+      el.title = `${text}: slices ${from} to ${step.slice} (its switch)`;
+      el.addEventListener('click', () => { this.pause(); this.seek(step.slice); });
+      return el;
     });
+    const end = this.steps.length ? this.steps[this.steps.length - 1].slice : 0;
+    if (end < last) block(end, last, 'after the last action', 'step rest');
     const cursor = document.createElement('div');
     cursor.id = 'cursor';
     bar.appendChild(cursor);
   }
 
+  // The action whose motion is under way: the first whose switch is not yet past.
   currentStep() {
-    let current = -1;
-    this.steps.forEach((s, k) => { if (s.slice <= this.u + 1e-9) current = k; });
-    return current;
+    for (let k = 0; k < this.steps.length; ++k)
+      if (this.u <= this.steps[k].slice + 1e-9) return k;
+    return -1;
   }
 
   seek(u) {
@@ -199,7 +346,8 @@ class Viewer {
     $('cursor').style.left = (100 * fraction) + '%';
     const k = this.currentStep();
     this.stepEls.forEach((el, i) => el.classList.toggle('current', i === k));
-    $('action').textContent = k >= 0 ? this.stepEls[k].textContent : '(start)';
+    $('action').textContent = k >= 0 ? this.stepEls[k].textContent
+      : (this.steps.length ? 'after the last action' : '(no skeleton)');
     const slice = Math.round(this.u);
     $('modes').textContent = this.objects
       .filter(({ frame }) => frame.modes && frame.modes.length)
