@@ -6,6 +6,7 @@
 #include "planners/ipc/external_planner.hpp"
 #include "planners/ipc/forbid_plans.hpp"
 #include "planners/ipc/plan_matching.hpp"
+#include "planners/ipc/strips_ground_writer.hpp"
 #include "translators/export/ground_writer.hpp"
 
 namespace corvid::external {
@@ -30,11 +31,16 @@ std::optional<planners::Plan> SkeletonStream::next(const planners::Limits& limit
   auto t0 = std::chrono::steady_clock::now();
   planners::PlanResult r;
   if (auto* ext = dynamic_cast<ExternalPlanner*>(planner_.get())) {
-    exporter::GroundPddl pddl = exporter::writeGroundTask(f.task);
-    exporter::ExportedTask exported;
-    exported.domainText = pddl.domainText;
-    exported.problemText = pddl.problemText;
-    r = ext->solveExported(exported, f.task, limits);
+    std::optional<exporter::ExportedTask> exported;
+    if (ext->config().stripsProfile) {
+      exported = writeStripsGroundTask(f.task, &r.message);
+    } else {
+      exporter::GroundPddl pddl = exporter::writeGroundTask(f.task);
+      exported.emplace();
+      exported->domainText = pddl.domainText;
+      exported->problemText = pddl.problemText;
+    }
+    if (exported) r = ext->solveExported(*exported, f.task, limits);
   } else {
     planners::PlanningInput in;
     in.task = &f.task;

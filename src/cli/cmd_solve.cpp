@@ -1,4 +1,5 @@
-// `corvid solve`: LGP with multi-bound tree search on a physical PDDL task and a scene.
+// `corvid solve`: LGP on a physical PDDL task and a scene, with multi-bound tree search or with
+// skeletons proposed by a task planner (built-in or external) and evaluated by the bounds.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,11 @@
 #include "lgp/lgp_task.hpp"
 #include "lgp/mbts.hpp"
 #include "lgp/results.hpp"
+#ifdef CORVID_LGP_HAVE_STREAMS
+#include "lgp/stream_search.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/skeleton_stream.hpp"
+#endif
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
 #ifdef CORVID_LGP_HAVE_PATHOPT
@@ -24,6 +30,30 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+#ifdef CORVID_LGP_HAVE_STREAMS
+/// Reports how a skeleton stream ended when the planner is the reason; returns the exit code
+/// to use when there is no solution, or -1 when the search's own status decides.
+int streamExitCode(const corvid::lgp::StreamSearchResult& r, const std::string& planner) {
+  using corvid::ExitCode;
+  using corvid::planners::PlanStatus;
+  if (r.plannerCalls.empty()) return -1;
+  const corvid::lgp::PlannerCall& last = r.plannerCalls.back();
+  if (r.plannerFailed) {
+    std::fprintf(stderr, "corvid solve: the task planner %s failed on call %d (%s): %s\n",
+                 planner.c_str(), last.index, last.status.c_str(), last.message.c_str());
+    if (r.lastStatus == PlanStatus::kOutOfMemory) return toInt(ExitCode::kOutOfMemory);
+    return toInt(planner.rfind("external:", 0) == 0 ? ExitCode::kExternalFailure
+                                                    : ExitCode::kInternalError);
+  }
+  if (r.lastStatus == PlanStatus::kUnsolvable && r.plannerCalls.size() == 1) {
+    std::fprintf(stderr, "corvid solve: the task planner %s proved the symbolic task unsolvable\n",
+                 planner.c_str());
+    return toInt(ExitCode::kUnsolvable);
+  }
+  return -1;
+}
+#endif
 
 int run(int argc, char** argv) {
   using namespace corvid;
@@ -56,7 +86,11 @@ int run(int argc, char** argv) {
   args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (with its P2)", 0.01,
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
-  args.option("planner", &planner, "decision-tree search", {"mbts"});
+  args.option("planner", &planner,
+              "where skeletons come from: mbts (multi-bound tree search), external:NAME or "
+              "'external:CMD {domain} {problem} {plan}' (an IPC planner, see docs/external.md), "
+              "or a built-in classical planner spec such as 'astar(lmcut)' (a skeleton stream "
+              "with infeasible prefixes forbidden)");
   args.option("parallel", &parallel,
               "how bound solves run in parallel: child processes (safe with Ipopt's MUMPS, "
               "which is not thread-safe) or threads",
@@ -89,7 +123,20 @@ int run(int argc, char** argv) {
     if (scenePath.empty()) throw UsageError("--scene SCENE is required with DOMAIN PROBLEM");
     name = fs::path(problemPath).stem().string();
   }
+  if (planner != "mbts" && !skeletonText.empty())
+    throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();
+
+#ifdef CORVID_LGP_HAVE_STREAMS
+  std::unique_ptr<planners::TaskPlanner> taskPlanner;
+  if (planner != "mbts") {
+    external::registerExternalPlanners();
+    taskPlanner = planners::makePlanner(planner, static_cast<unsigned>(seed));
+  }
+#else
+  if (planner != "mbts")
+    throw UsageError("this build has no task-planner adapter (planners/ipc): only --planner mbts");
+#endif
 
   pddl::Domain domain = pddl::parseDomainFile(domainPath);
   pddl::Problem problem = pddl::parseProblemFile(problemPath, domain);
@@ -136,6 +183,8 @@ int run(int argc, char** argv) {
                    r.solutions[k].cost, lgp::skeletonText(r.solutions[k].skeleton).c_str());
   };
   lgp::SearchResult result;
+  int plannerExit = -1;
+  std::vector<lgp::PlannerCall> plannerCalls;
   if (!skeletonText.empty()) {
     auto ops = lgp::parseSkeleton(lgpTask, skeletonText);
     bool goal = false;
@@ -147,8 +196,23 @@ int run(int argc, char** argv) {
                    rec.eqViolation, rec.ineqViolation, rec.iterations, rec.seconds,
                    rec.status.c_str());
     if (!result.solutions.empty()) onSolution(result, 0);
-  } else {
+  } else if (planner == "mbts") {
     result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);
+  } else {
+#ifdef CORVID_LGP_HAVE_STREAMS
+    external::SkeletonStream stream(lgpTask.symbolic, std::move(taskPlanner));
+    auto onStreamSolution = [&](const lgp::StreamSearchResult& r, int k) {
+      info.plannerCalls = &r.plannerCalls;
+      onSolution(r.search, k);
+      info.plannerCalls = nullptr;
+    };
+    lgp::StreamSearchResult sr =
+        lgp::solveSkeletonStream(lgpTask, evaluator, stream, so, onStreamSolution);
+    plannerExit = streamExitCode(sr, planner);
+    result = std::move(sr.search);
+    plannerCalls = std::move(sr.plannerCalls);
+    info.plannerCalls = &plannerCalls;
+#endif
   }
   lgp::writeSummary(outDir, result, info, true);
 
@@ -161,8 +225,15 @@ int run(int argc, char** argv) {
     std::printf("  solution-%d  cost %-10.4g found at %6.2fs  %s\n", k + 1, s.cost, s.time,
                 lgp::skeletonText(s.skeleton).c_str());
   }
+  if (info.plannerCalls) {
+    double seconds = 0;
+    for (const auto& c : *info.plannerCalls) seconds += c.seconds;
+    std::printf("planner %s: %zu call(s), %.2f s\n", planner.c_str(), info.plannerCalls->size(),
+                seconds);
+  }
   std::printf("results in %s\n", outDir.c_str());
   if (!result.solutions.empty()) return toInt(ExitCode::kSuccess);
+  if (plannerExit >= 0) return plannerExit;
   return toInt(result.status == lgp::SearchStatus::kTimeLimit ? ExitCode::kTimeout
                                                               : ExitCode::kNoPlanIncomplete);
 #else

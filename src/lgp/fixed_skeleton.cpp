@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "common/diagnostics.hpp"
+#include "lgp/bound_batch.hpp"
 #include "lgp/symbolic_state.hpp"
 
 namespace corvid::lgp {
@@ -83,36 +84,11 @@ SearchResult evaluateSkeleton(const LgpTask& task, const BoundEvaluator& evaluat
     job.previous = havePrevious ? &previous : nullptr;
     job.timeLimit = std::max(0.0, timeLimit - elapsed());
     BoundOutcome o = worker->evaluate(job);
-    BoundRecord rec;
-    rec.node = 0;
-    rec.skeleton = skeletonText(sk);
-    rec.level = li + 1;
-    rec.feasible = o.feasible;
-    rec.cost = o.cost;
-    rec.eqViolation = o.eqViolation;
-    rec.ineqViolation = o.ineqViolation;
-    rec.iterations = o.iterations;
-    rec.seconds = o.seconds;
-    rec.time = elapsed();
-    rec.status = o.status;
-    r.records.push_back(rec);
-    ++r.stats.bounds[li];
-    r.stats.boundSeconds[li] += o.seconds;
-    if (!o.feasible) {
-      ++r.stats.infeasible[li];
-      break;
-    }
+    addBoundRecord(r, boundRecord(0, sk, li + 1, o, elapsed()));
+    if (!o.feasible) break;
     costs[li] = o.cost;
     if (li == 2) {
-      Solution sol;
-      sol.time = rec.time;
-      sol.cost = o.cost;
-      sol.symbolicCost = symCost;
-      for (int k = 0; k < 3; ++k) sol.boundCost[k] = costs[k];
-      sol.operators = ops;
-      sol.skeleton = sk;
-      sol.trajectory = o.trajectory;
-      r.solutions.push_back(sol);
+      r.solutions.push_back(makeSolution(0, ops, sk, symCost, costs, o, r.records.back().time));
       r.status = SearchStatus::kSolutions;
     }
     previous = std::move(o);

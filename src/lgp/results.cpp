@@ -82,6 +82,23 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
   json ranking = json::array();
   for (int k : r.ranking()) ranking.push_back(k + 1);
   j["ranking"] = ranking;
+  if (info.plannerCalls) {
+    json calls = json::array();
+    for (const auto& c : *info.plannerCalls)
+      calls.push_back({{"index", c.index},
+                       {"planner", c.planner},
+                       {"status", c.status},
+                       {"seconds", c.seconds},
+                       {"time", c.time},
+                       {"forbiddenPlans", c.forbiddenPlans},
+                       {"forbiddenPrefixes", c.forbiddenPrefixes},
+                       {"skeleton", c.skeleton},
+                       {"symbolicCost", c.symbolicCost},
+                       {"verdict", c.verdict},
+                       {"forbidden", c.forbidden},
+                       {"message", c.message}});
+    j["planner_calls"] = calls;
+  }
   return j.dump(1) + "\n";
 }
 

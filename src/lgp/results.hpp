@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lgp/mbts.hpp"
+#include "lgp/stream_search.hpp"
 
 namespace corvid::lgp {
 
@@ -20,6 +21,9 @@ struct SummaryInfo {
   std::string domainFile, problemFile, sceneFile;
   std::vector<std::pair<std::string, std::string>> settings;  ///< as ArgParser::settings()
   std::vector<std::string> goal;
+  /// The task planner's calls when skeletons came from one (stream_search.hpp); written as
+  /// "planner_calls" when set.
+  const std::vector<PlannerCall>* plannerCalls = nullptr;
 };
 
 /// The JSON text of summary.json.

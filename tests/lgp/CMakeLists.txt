@@ -8,3 +8,13 @@ if(TARGET corvid_pathopt AND TARGET corvid_io AND TARGET corvid_pddl)
   corvid_add_test(test_lgp_puzzles SOURCES test_puzzles.cpp
                   LIBS corvid_lgp corvid_pathopt corvid_io corvid_pddl)
 endif()
+if(TARGET corvid_external)
+  corvid_add_test(test_lgp_stream_search SOURCES test_stream_search.cpp
+                  LIBS corvid_lgp corvid_external corvid_planners)
+  # Runs the corvid binary and the npm strips planner as the stream's external planner.
+  foreach(dep corvid corvid_strips_planner)
+    if(TARGET ${dep})
+      add_dependencies(test_lgp_stream_search ${dep})
+    endif()
+  endforeach()
+endif()
