@@ -1,0 +1,169 @@
+// `corvid solve --planner ...` as users run it, on small physical tasks in the two-arm
+// grasp-and-place scene: skeletons from the npm strips planner and from corvid as an external
+// process, infeasible prefixes forbidden, planner_calls in summary.json, and the exit codes
+// and messages of planners that crash, write no plan or prove the task unsolvable.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "planners/ipc/process_runner.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kSource = CORVID_SOURCE_DIR;
+const std::string kCorvid = std::string(CORVID_BINARY_DIR) + "/bin/corvid";
+const std::string kData = kSource + "/tests/ipc_planners/data/";
+const std::string kFake = kSource + "/scripts/fake-planners/fake-planner.sh";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class SolveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kCorvid)) GTEST_SKIP() << "corvid binary not built";
+    dir_ = fs::temp_directory_path() /
+           ("corvid-solve-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// `corvid ARGS...` in the test folder; stdout and stderr land in files there.
+  corvid::external::ProcessOutcome corvid(const std::vector<std::string>& args) {
+    corvid::external::ProcessSpec s;
+    s.argv = {kCorvid};
+    s.argv.insert(s.argv.end(), args.begin(), args.end());
+    s.workDir = dir_.string();
+    s.stderrFile = (dir_ / "stderr.txt").string();
+    s.stdoutFile = (dir_ / "stdout.txt").string();
+    s.timeSeconds = 120;
+    return corvid::external::runProcess(s);
+  }
+
+  /// `corvid solve` on a task of the grasp-and-place scene with the given planner.
+  corvid::external::ProcessOutcome solve(const std::string& problem, const std::string& planner,
+                                         std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"solve", kSource + "/domains/physical.pddl",
+                                     kData + problem + "/problem.pddl", "--scene",
+                                     kSource + "/tests/pathopt/scenes/two_arm_grasp_place.yaml",
+                                     "--planner", planner, "--solutions", "1", "--time-limit", "60",
+                                     "--out", out().string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return corvid(args);
+  }
+
+  fs::path out() const { return dir_ / "out"; }
+  json summary() const { return json::parse(slurp(out() / "summary.json")); }
+  std::string err() const { return slurp(dir_ / "stderr.txt"); }
+  std::string fake(const std::string& mode) const {
+    return "external:sh '" + kFake + "' " + mode + " {plan} '" + (dir_ / "pids").string() + "'";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(SolveCli, TheStripsPlannerProposesTheGraspPlaceSkeletonThatSolves) {
+  if (!fs::exists(kSource + "/scripts/strips-planner/node_modules/strips") ||
+      corvid::external::findOnPath("node").empty())
+    GTEST_SKIP() << "node or the npm strips package is missing";
+  auto o = solve("box-on-tray", "external:strips", {"--steps-per-phase", "10"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  json j = summary();
+  EXPECT_EQ(j["status"], "solutions");
+  EXPECT_EQ(j["settings"]["planner"], "external:strips");
+  ASSERT_EQ(j["planner_calls"].size(), 1u);
+  const json& call = j["planner_calls"][0];
+  EXPECT_EQ(call["planner"], "external:strips");
+  EXPECT_EQ(call["status"], "solved");
+  EXPECT_EQ(call["skeleton"], "(grasp gripperR box) (place gripperR box tray)");
+  EXPECT_EQ(call["verdict"], "solution 1");
+  EXPECT_GT(call["seconds"].get<double>(), 0);
+  ASSERT_EQ(j["solutions"].size(), 1u);
+  EXPECT_EQ(j["solutions"][0]["plan"], "(grasp gripperR box) (place gripperR box tray)");
+  EXPECT_EQ(slurp(out() / "solution-1/plan.txt").rfind("(grasp gripperR box)\n(place gripperR box tray)\n; cost = ", 0), 0u);
+  auto v = corvid({"verify", (out() / "solution-1/trajectory.json").string()});
+  EXPECT_EQ(v.exitCode, 0) << slurp(dir_ / "stdout.txt");
+}
+
+TEST_F(SolveCli, CorvidAsAProcessHasEveryGraspOfTheFarBoxForbiddenThenRunsOut) {
+  const std::string planner = "external:'" + kCorvid +
+                              "' plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
+  auto o = solve("far-box", planner, {"--max-depth", "1"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 11) << err();  // no plan, search incomplete
+  json j = summary();
+  EXPECT_EQ(j["status"], "exhausted");
+  const json& calls = j["planner_calls"];
+  ASSERT_GE(calls.size(), 3u);
+  std::set<std::string> grasps;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(calls[k]["verdict"], "P1 infeasible at step 1") << calls[k].dump();
+    EXPECT_EQ(calls[k]["forbiddenPrefixes"], k);
+    EXPECT_EQ(calls[k]["forbidden"], calls[k]["skeleton"]);
+    grasps.insert(calls[k]["skeleton"].get<std::string>());
+  }
+  EXPECT_EQ(grasps, (std::set<std::string>{"(grasp gripperL farBox)", "(grasp gripperR farBox)"}));
+  for (std::size_t k = 2; k + 1 < calls.size(); ++k)
+    EXPECT_EQ(calls[k]["verdict"], "longer than --max-depth") << calls[k].dump();
+  EXPECT_EQ(calls.back()["status"], "unsolvable");
+  EXPECT_EQ(calls.back()["forbiddenPrefixes"].get<std::size_t>(), calls.size() - 1);
+  EXPECT_EQ(j["stats"]["bounds"][0], 2);
+  EXPECT_TRUE(j["solutions"].empty());
+}
+
+TEST_F(SolveCli, ACrashingPlannerIsAnExternalFailureWithItsReason) {
+  auto o = solve("box-on-tray", fake("segfault"));
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 20);
+  EXPECT_NE(err().find("the task planner " + fake("segfault") +
+                       " failed on call 1 (error): the planner crashed: signal 11"),
+            std::string::npos)
+      << err();
+  json j = summary();
+  ASSERT_EQ(j["planner_calls"].size(), 1u);
+  EXPECT_EQ(j["planner_calls"][0]["status"], "error");
+  EXPECT_TRUE(j["evaluations"].empty());
+}
+
+TEST_F(SolveCli, APlannerWithoutAPlanIsAnExternalFailureWithItsReason) {
+  auto o = solve("box-on-tray", fake("no-plan"));
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 20);
+  EXPECT_NE(err().find("failed on call 1 (error): the planner exited normally but wrote no plan"),
+            std::string::npos)
+      << err();
+}
+
+TEST_F(SolveCli, APlannerThatProvesTheTaskUnsolvableGivesExitCode10) {
+  auto o = solve("box-on-tray", fake("unsolvable"));
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 10) << err();
+  EXPECT_NE(err().find("proved the symbolic task unsolvable"), std::string::npos) << err();
+}
+
+TEST_F(SolveCli, BadPlannerSpecsAreUsageErrors) {
+  auto o = solve("box-on-tray", "astar(nosuchheuristic)");
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  o = solve("box-on-tray", "astar(blind)", {"--skeleton", "(grasp gripperR box)"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("do not combine it with --planner"), std::string::npos) << err();
+}
+
+}  // namespace
