@@ -246,4 +246,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-CORVID_COMMAND(solve, "find physical manipulation plans (LGP, multi-bound tree search)", run);
+CORVID_COMMAND(solve,
+               "find physical manipulation plans (LGP: multi-bound tree search or "
+               "planner-proposed skeletons)",
+               run);

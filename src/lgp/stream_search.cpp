@@ -243,7 +243,9 @@ class StreamSearch {
     if (!opt_.progress) return;
     double t = elapsed();
     if (!final && t - lastProgress_ < opt_.progressInterval) return;
+    if (final && printedCalls_ == result_.plannerCalls.size() && printedCalls_ > 0) return;
     lastProgress_ = t;
+    printedCalls_ = result_.plannerCalls.size();
     const auto& s = result_.search.stats;
     double plannerSeconds = 0;
     for (const auto& c : result_.plannerCalls) plannerSeconds += c.seconds;
@@ -255,9 +257,12 @@ class StreamSearch {
                   s.infeasible[0], s.bounds[1], s.infeasible[1], s.bounds[2], s.infeasible[2],
                   result_.search.solutions.size());
     *opt_.progress << line;
-    if (!result_.plannerCalls.empty() && !final) {
+    if (!result_.plannerCalls.empty()) {
       const PlannerCall& c = result_.plannerCalls.back();
-      *opt_.progress << " | last: " << c.skeleton << " -> " << c.verdict;
+      if (c.skeleton.empty())
+        *opt_.progress << " | last call: " << c.status << ", no skeleton";
+      else
+        *opt_.progress << " | last: " << c.skeleton << " -> " << c.verdict;
     }
     *opt_.progress << "\n" << std::flush;
   }
@@ -271,6 +276,7 @@ class StreamSearch {
   StreamSearchResult result_;
   std::chrono::steady_clock::time_point start_;
   double lastProgress_ = -1e9;
+  std::size_t printedCalls_ = 0;
 };
 
 }  // namespace
