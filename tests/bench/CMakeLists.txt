@@ -24,6 +24,16 @@ if(TARGET corvid)
                        PASS_REGULAR_EXPRESSION "^0 default\\.gripper\\.prob01\\.s0 pending")
 endif()
 
+# `corvid bench` on a real LGP solution: RSS'18 p4 along a fixed skeleton (a few seconds)
+# next to a classical task, through the C++ entry point.
+if(TARGET corvid AND EXISTS ${CORVID_SOURCE_DIR}/problems/rss18/p4/problem.pddl)
+  add_test(NAME bench.real_lgp
+           COMMAND ${CMAKE_COMMAND} -E env CORVID=$<TARGET_FILE:corvid>
+                   CORVID_SHARED_DIR=${CORVID_SHARED_DIR}
+                   ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_real_lgp.py)
+  set_tests_properties(bench.real_lgp PROPERTIES TIMEOUT 300)
+endif()
+
 # A suite as a Slurm job array on a private single-node cluster (skipped, exit 77, when the
 # Slurm daemons are not installed or cannot start here).
 find_program(CORVID_SLURMCTLD slurmctld PATHS /usr/sbin)

@@ -197,12 +197,14 @@ class Parsers(unittest.TestCase):
                     {"time": 2.5, "cost": 4.0, "skeleton": [{"action": "grasp",
                                                              "args": ["g", "b"]}],
                      "boundCosts": [1.0, 3.0, 4.0]}],
-                    "status": "time-limit",
+                    "status": "time-limit", "finished": True,
+                    "stats": {"nodes": 7, "expanded": 3, "generalisedPruned": 1,
+                              "elapsed": 3.5},
                     "evaluations": [
                         {"level": 1, "skeleton": "(grasp g a) (throw g a)", "feasible": True,
-                         "seconds": 0.1},
+                         "seconds": 0.1, "status": "converged"},
                         {"level": 1, "skeleton": "(grasp g a)", "feasible": False,
-                         "seconds": 0.3},
+                         "seconds": 0.3, "status": "time-limit: User_Requested_Stop"},
                         {"level": 2, "skeleton": "(grasp  g a) (throw g a)", "feasible": True,
                          "cost": 8.0, "seconds": 0.5},
                         {"level": 3, "skeleton": "(grasp g a) (throw g a)", "feasible": True,
@@ -214,9 +216,12 @@ class Parsers(unittest.TestCase):
             self.assertEqual(s["best_cost"], 4.0)
             self.assertEqual([x["p2_cost"] for x in s["solutions"]], [8.0, 3.0])
             self.assertEqual(s["bounds"]["P1"], {"count": 2, "feasible": 1, "seconds": 0.4,
-                                                 "mean_seconds": 0.2})
+                                                 "mean_seconds": 0.2, "limited": 1})
             self.assertEqual(s["bound_times"][0], {"level": "P1", "depth": 1, "feasible": False,
-                                                   "count": 1, "seconds": 0.3})
+                                                   "count": 1, "seconds": 0.3, "limited": 1})
+            self.assertEqual(s["bound_times"][1]["limited"], 0)
+            self.assertEqual(s["search"], {"nodes": 7, "expanded": 3, "generalised_pruned": 1,
+                                           "elapsed": 3.5})
         finally:
             shutil.rmtree(d)
 

@@ -18,7 +18,8 @@ CSV_COLUMNS = [
     "status", "exit_code", "killed_for", "solved", "wall_time", "cpu_time", "solve_time",
     "max_rss_mib", "cost", "plan_length", "expansions", "generated", "best_known_cost",
     "coverage", "quality", "agile", "lgp_solutions", "lgp_first_solution_time",
-    "lgp_best_cost", "verified", "verify_checked",
+    "lgp_best_cost", "lgp_search_status", "lgp_nodes", "lgp_expanded", "verified",
+    "verify_checked",
 ] + ["%s_%s" % (lv, f) for lv in LEVELS for f in ("count", "feasible", "mean_seconds")]
 
 
@@ -29,6 +30,9 @@ def flat_row(r):
     row["lgp_solutions"] = lgp.get("num_solutions")
     row["lgp_first_solution_time"] = lgp.get("first_solution_time")
     row["lgp_best_cost"] = lgp.get("best_cost")
+    row["lgp_search_status"] = lgp.get("search_status")
+    row["lgp_nodes"] = (lgp.get("search") or {}).get("nodes")
+    row["lgp_expanded"] = (lgp.get("search") or {}).get("expanded")
     row["verified"] = (r.get("verify") or {}).get("passed")
     row["verify_checked"] = (r.get("verify") or {}).get("checked")
     for lv in LEVELS:
@@ -73,6 +77,9 @@ RUN_PROPERTIES = [
     ("solutions", "INTEGER", lambda r: (r.get("lgp") or {}).get("num_solutions")),
     ("first solution time", "REAL", lambda r: (r.get("lgp") or {}).get("first_solution_time")),
     ("verified solutions", "INTEGER", lambda r: (r.get("verify") or {}).get("passed")),
+    ("search nodes", "INTEGER", lambda r: ((r.get("lgp") or {}).get("search") or {}).get("nodes")),
+    ("search expanded", "INTEGER",
+     lambda r: ((r.get("lgp") or {}).get("search") or {}).get("expanded")),
 ] + [("%s %s" % (lv, what), typ,
       (lambda lv, key: lambda r: ((r.get("lgp") or {}).get("bounds") or {}).get(lv, {}).get(key))
       (lv, key))

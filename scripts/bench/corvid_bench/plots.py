@@ -8,6 +8,7 @@ import os
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .scores import aggregate  # noqa: E402
@@ -50,112 +51,169 @@ def _steps(points, horizon):
     return xs, ys
 
 
+SEED_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+
+
+def _time_axis(ax, times, horizon):
+    """Linear time from 0 to the limit; logarithmic when the solutions span more than a
+    factor 30 (a first solution at 0.5 s and improvements until 60 s)."""
+    first = min(times) if times else horizon
+    if first > 0 and horizon / first > 30:
+        ax.set_xscale("log")
+        ax.set_xlim(first / 1.5, horizon * 1.05)
+    else:
+        ax.set_xlim(0, horizon * 1.02)
+
+
 def cost_over_time(records, folder):
-    """Fig. 4: one panel per problem with a solution; per run the best P3 cost so far (solid)
-    and, where known, the P2 bound of that solution's skeleton (dotted)."""
+    """Fig. 4: one panel per problem; per run the best P3 cost so far (solid) and the P2
+    bound of that solution's skeleton (dotted), colour by planner, marker by seed. With LGP
+    results the panels are the LGP problems (those without a solution say so); classical
+    runs alone give a panel per problem with one step per run."""
+    lgp = any(r.get("kind") == "lgp" or r.get("lgp") for r in records)
     problems = {}
-    lgp = any(r.get("lgp") and r.get("solved") for r in records)
     for r in records:
-        if r.get("solved") and (bool(r.get("lgp")) == lgp):
-            problems.setdefault((r["domain"], r["problem"]), []).append(r)
+        if lgp and not (r.get("kind") == "lgp" or r.get("lgp")):
+            continue
+        if not lgp and not r.get("solved"):
+            continue
+        problems.setdefault((r["domain"], r["problem"]), []).append(r)
     if not problems:
         return []
     # Classical runs have one solution each: a few panels show the idea, dozens would not.
-    title = "Best solution cost over time (solid: full path P3, dotted: P2 bound)"
-    if not lgp and len(problems) > MAX_CLASSICAL_PANELS:
-        problems = dict(sorted(problems.items())[:MAX_CLASSICAL_PANELS])
-        title = "Solution cost over time, first %d problems" % MAX_CLASSICAL_PANELS
+    title = "Best solution cost over time (solid: full path P3, dotted: P2 bound of it)"
+    if not lgp:
+        title = "Solution cost and time per run"
+        if len(problems) > MAX_CLASSICAL_PANELS:
+            problems = dict(sorted(problems.items())[:MAX_CLASSICAL_PANELS])
+            title += ", first %d problems" % MAX_CLASSICAL_PANELS
     rows, cols = _grid(len(problems))
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.0 * cols, 3.6 * rows), squeeze=False)
     planners = sorted({r["planner"] for r in records})
     colours = {p: plt.cm.tab10(i % 10) for i, p in enumerate(planners)}
+    seeds = sorted({r["seed"] for r in records})
+    markers = {sd: SEED_MARKERS[i % len(SEED_MARKERS)] for i, sd in enumerate(seeds)}
     for ax in axes.flat[len(problems):]:
         ax.axis("off")
     for ax, ((domain, problem), runs) in zip(axes.flat, sorted(problems.items())):
-        labelled = set()
+        horizon = max(r["time_limit"] for r in runs)
+        times, unsolved = [], []
         for r in sorted(runs, key=lambda r: (r["planner"], r["seed"])):
-            horizon = r["time_limit"]
             sols = (r.get("lgp") or {}).get("solutions")
+            if not r.get("solved"):
+                unsolved.append(r)
+                continue
             if sols:
                 p3 = [(s["time"], s["cost"]) for s in sols]
                 p2 = [(s["time"], s["p2_cost"]) for s in sols if s.get("p2_cost") is not None]
             else:
                 p3, p2 = [(r["solve_time"] or r["wall_time"], r["cost"])], []
-            label = r["planner"] if r["planner"] not in labelled else None
-            labelled.add(r["planner"])
+            times += [t for t, _ in p3]
+            colour, marker = colours[r["planner"]], markers[r["seed"]]
             xs, ys = _steps(p3, horizon)
-            # A dot at each improvement shows when it came, also where equal lines overlap.
-            ax.plot(xs, ys, "-", color=colours[r["planner"]], lw=1.3, label=label,
-                    marker="o", ms=3, markevery=list(range(0, max(1, len(xs) - 1), 2)))
+            n = len(sols) if sols else 1
+            ax.plot(xs, ys, "-", color=colour, lw=1.4, marker=marker, ms=5,
+                    markevery=list(range(0, max(1, len(xs) - 1), 2)),
+                    label="%s s%d: %d solution%s, best %.4g" % (
+                        r["planner"], r["seed"], n, "" if n == 1 else "s", min(c for _, c in p3)))
             if p2:
                 xs, ys = _steps(p2, horizon)
-                ax.plot(xs, ys, ":", color=colours[r["planner"]], lw=1.3)
-            if sols:
-                ax.annotate(str(len(sols)), (horizon, p3 and min(c for _, c in p3)),
-                            fontsize=7, color=colours[r["planner"]], ha="left", va="center")
-        ax.set_title("%s/%s" % (domain, problem), fontsize=9)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("best cost")
+                ax.plot(xs, ys, ":", color=colour, lw=1.2)
+        _time_axis(ax, times, horizon)
+        if unsolved:
+            statuses = sorted({r["status"] for r in unsolved})
+            ax.text(0.5, 0.06 if times else 0.5,
+                    "%d of %d runs without a solution (%s)" % (
+                        len(unsolved), len(runs), ", ".join(statuses)),
+                    transform=ax.transAxes, ha="center", va="center", fontsize=8,
+                    color="0.35")
+        ax.set_title("%s/%s" % (domain, problem), fontsize=10)
+        ax.set_xlabel("time since the start of the run [s]")
+        ax.set_ylabel("best cost so far")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.suptitle(title, fontsize=10)
+        if times:
+            ax.legend(fontsize=7, loc="upper right")
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, hi + 0.35 * (hi - lo))  # room for the legend above the lines
+        else:
+            ax.set_yticks([])
+    fig.suptitle(title, fontsize=11)
     fig.tight_layout()
     return _save(fig, folder, "cost-over-time")
 
 
 def bound_times(records, folder):
-    """Fig. 5: mean seconds per bound evaluation by skeleton depth, one panel per level,
-    feasible and infeasible side by side; one figure per LGP planner."""
+    """Fig. 5: mean seconds per bound evaluation by skeleton length, one panel per level,
+    feasible and infeasible side by side, with the number of evaluations and how many of
+    them stopped at a time or iteration limit; one figure per LGP planner, pooled over its
+    problems and seeds. The time axis is logarithmic when the means span a factor 30."""
     paths = []
     for planner in sorted({r["planner"] for r in records if r.get("lgp")}):
         sums = {}
+        problems = set()
         for r in records:
             if r["planner"] != planner or not r.get("lgp"):
                 continue
             for b in r["lgp"].get("bound_times") or []:
-                s = sums.setdefault((b["level"], b["depth"], b["feasible"]), [0, 0.0])
+                s = sums.setdefault((b["level"], b["depth"], b["feasible"]), [0, 0.0, 0])
                 s[0] += b["count"]
                 s[1] += b["seconds"]
+                s[2] += b.get("limited") or 0
+                problems.add(r["problem"])
         if not sums:
             continue
         levels = sorted({k[0] for k in sums})
-        fig, axes = plt.subplots(1, len(levels), figsize=(4 * len(levels), 3.2), squeeze=False)
+        means = [v[1] / v[0] for v in sums.values() if v[0] and v[1] > 0]
+        log = bool(means) and max(means) / min(means) > 30
+        fig, axes = plt.subplots(1, len(levels), figsize=(4.4 * len(levels), 3.6),
+                                 squeeze=False)
         for ax, level in zip(axes.flat, levels):
             depths = sorted({k[1] for k in sums if k[0] == level})
+            top = 0.0
             for offset, feasible, colour in ((-0.2, True, "tab:green"),
                                              (0.2, False, "tab:red")):
-                xs, ys, ns = [], [], []
+                xs, ys, labels = [], [], []
                 for d in depths:
                     s = sums.get((level, d, feasible))
                     if s and s[0]:
                         xs.append(d + offset)
                         ys.append(s[1] / s[0])
-                        ns.append(s[0])
+                        labels.append("%d" % s[0] + ("\n%d lim" % s[2] if s[2] else ""))
                 if not xs:
                     continue
-                ax.bar(xs, ys, width=0.4, color=colour,
-                       label="feasible" if feasible else "infeasible")
-                for x, y, n in zip(xs, ys, ns):
-                    ax.text(x, y, "n=%d" % n, ha="center", va="bottom", fontsize=7)
+                ax.bar(xs, ys, width=0.4, color=colour)
+                top = max(top, max(ys))
+                for x, y, text in zip(xs, ys, labels):
+                    ax.text(x, y, text, ha="center", va="bottom", fontsize=7, linespacing=0.9)
             ax.set_xlim(min(depths) - 0.7, max(depths) + 0.7)
+            if log:
+                ax.set_yscale("log")
+                ax.set_ylim(min(means) / 2, max(means) * 3)
+            else:
+                ax.set_ylim(0, top * 1.3 if top > 0 else 1)
             ax.set_title("bound %s" % level, fontsize=10)
-            ax.set_xlabel("skeleton length")
-            ax.set_ylabel("mean solve time [s]")
+            ax.set_xlabel("skeleton length (actions)")
+            ax.set_ylabel("mean solve time per evaluation [s]")
             ax.set_xticks(depths)
-            ax.grid(axis="y", alpha=0.3)
-            ax.legend(fontsize=8)
-        fig.suptitle("Mean bound solve times (%s)" % planner, fontsize=10)
-        fig.tight_layout()
+            ax.grid(axis="y", alpha=0.3, which="both" if log else "major")
+        handles = [matplotlib.patches.Patch(color="tab:green", label="feasible"),
+                   matplotlib.patches.Patch(color="tab:red", label="infeasible")]
+        fig.legend(handles=handles, loc="upper right", fontsize=8, ncol=2, frameon=False)
+        fig.suptitle("Mean bound solve times, %s on %s (numbers: evaluations; lim: stopped at "
+                     "a time or iteration limit)" % (planner, ", ".join(sorted(problems))),
+                     fontsize=9, x=0.02, ha="left")
+        fig.tight_layout(rect=(0, 0, 1, 0.93))
         paths += _save(fig, folder, "bound-times-%s" % planner)
     return paths
 
 
 def scores(records, folder):
-    """Coverage, quality and agile score per planner, stacked by domain."""
+    """Coverage, quality and agile score per planner, stacked by domain (each score the sum
+    over a domain's problems of the mean over seeds, as in docs/bench.md)."""
     agg = aggregate(records)
     planners = sorted(agg)
     domains = sorted({d for p in agg.values() for d in p})
-    fig, axes = plt.subplots(1, 3, figsize=(4.2 * 3, 3.4 + 0.1 * len(planners)))
+    fig, axes = plt.subplots(1, 3, figsize=(4.4 * 3, 3.8 + 0.1 * len(planners)))
     for ax, key in zip(axes, ("coverage", "quality", "agile")):
         bottom = [0.0] * len(planners)
         for i, d in enumerate(domains):
@@ -165,12 +223,15 @@ def scores(records, folder):
             bottom = [b + v for b, v in zip(bottom, vals)]
         for x, total in enumerate(bottom):
             ax.text(x, total, "%.2f" % total, ha="center", va="bottom", fontsize=8)
+        ax.set_ylim(0, max(bottom + [1.0]) * 1.15)
         ax.set_xticks(range(len(planners)))
         ax.set_xticklabels(planners, rotation=25, ha="right", fontsize=8)
         ax.set_title(key, fontsize=10)
+        ax.set_ylabel("sum over problems (mean over seeds)", fontsize=8)
         ax.grid(axis="y", alpha=0.3)
-    axes[-1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
-    fig.suptitle("Scores per planner (stacked by domain)", fontsize=10)
+    axes[-1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5),
+                    title="domain", title_fontsize=8)
+    fig.suptitle("Scores per planner, stacked by domain", fontsize=10)
     fig.tight_layout()
     return _save(fig, folder, "scores")
 

@@ -13,25 +13,50 @@ def _clock(seconds):
 
 
 class Progress:
-    def __init__(self, total, done, jobs, time_limit, stream, quiet=False, width=30):
+    """`pending` names the planner of every run still to do, so that the time left is
+    estimated per planner configuration: a suite of one-second classical runs followed by
+    minute-long LGP runs must not promise to end in a second."""
+
+    def __init__(self, total, done, jobs, time_limit, stream, quiet=False, width=30,
+                 pending=None):
         self.total, self.done, self.jobs = total, done, jobs
         self.time_limit = time_limit
         self.stream, self.quiet, self.width = stream, quiet, width
         self.failed = 0
         self.durations = []
+        self.by_planner = {}
+        self.waiting = {}
+        for planner in pending or []:
+            self.waiting[planner] = self.waiting.get(planner, 0) + 1
+        self.running = {}
         self.start = time.monotonic()
         self.tty = hasattr(stream, "isatty") and stream.isatty()
         self.last_line = ""
         self.last_print = 0.0
 
+    def started(self, run_id, planner):
+        if self.waiting.get(planner):
+            self.waiting[planner] -= 1
+        self.running[run_id] = (planner, time.monotonic())
+
     def finished(self, record):
         self.done += 1
         self.durations.append(record["wall_time"])
+        self.by_planner.setdefault(record.get("planner"), []).append(record["wall_time"])
+        self.running.pop(record["run_id"], None)
         if record["status"] in FAILED_STATUSES:
             self.failed += 1
             if not self.quiet:
                 self._emit("run %s: %s (exit %s)" % (record["run_id"], record["status"],
                                                      record["exit_code"]), final=True)
+
+    def _expected(self, planner):
+        """Expected seconds of a run of `planner`: the mean of its finished runs; without
+        any, the time limit (an LGP search usually uses all of it)."""
+        times = self.by_planner.get(planner)
+        if times:
+            return min(sum(times) / len(times), self.time_limit)
+        return self.time_limit
 
     def eta_seconds(self, running):
         remaining = self.total - self.done
@@ -39,8 +64,18 @@ class Progress:
             return 0.0
         if not self.durations:
             return None
-        mean = min(sum(self.durations) / len(self.durations), self.time_limit)
-        return remaining * mean / max(1, min(self.jobs, remaining))
+        if not self.waiting and not self.running:
+            mean = min(sum(self.durations) / len(self.durations), self.time_limit)
+            return remaining * mean / max(1, min(self.jobs, remaining))
+        now = time.monotonic()
+        work, longest = 0.0, 0.0
+        for planner, count in self.waiting.items():
+            work += count * self._expected(planner)
+        for planner, since in self.running.values():
+            left = max(0.0, self._expected(planner) - (now - since))
+            work += left
+            longest = max(longest, left)
+        return max(longest, work / max(1, min(self.jobs, remaining)))
 
     def line(self, running):
         frac = self.done / self.total if self.total else 1.0

@@ -156,6 +156,13 @@ def _p2_of_solution(s):
     return None
 
 
+def _stopped_at_limit(status):
+    """Whether a bound solve ended on a time or iteration limit (corvid's statuses
+    `time-limit...`, `iteration-limit...`) rather than converging or proving infeasibility."""
+    text = str(status or "").lower()
+    return text.startswith("time-limit") or text.startswith("iteration-limit")
+
+
 def parse_lgp_summary(path):
     """The parts of an LGP summary.json that the reports use: solutions over time (with the
     P2 cost of the same skeleton, for the dotted lines of the cost-over-time plot) and the
@@ -171,9 +178,11 @@ def parse_lgp_summary(path):
         depth = skeleton_depth(skeleton)
         feasible = bool(e.get("feasible"))
         seconds = float(e.get("seconds", e.get("time", 0.0)) or 0.0)
-        g = groups.setdefault((level, depth, feasible), [0, 0.0])
+        g = groups.setdefault((level, depth, feasible), [0, 0.0, 0])
         g[0] += 1
         g[1] += seconds
+        if _stopped_at_limit(e.get("status")):
+            g[2] += 1
         if level == "P2" and feasible and e.get("cost") is not None:
             key = _skeleton_key(skeleton)
             p2_cost[key] = min(float(e["cost"]), p2_cost.get(key, float("inf")))
@@ -185,19 +194,27 @@ def parse_lgp_summary(path):
         solutions.append({"time": float(s.get("time", 0.0)), "cost": float(s.get("cost")),
                           "p2_cost": p2, "skeleton": s.get("skeleton")})
     bound_times = [{"level": k[0], "depth": k[1], "feasible": k[2], "count": v[0],
-                    "seconds": v[1]} for k, v in sorted(groups.items())]
+                    "seconds": v[1], "limited": v[2]} for k, v in sorted(groups.items())]
     levels = {}
     for b in bound_times:
-        lv = levels.setdefault(b["level"], {"count": 0, "feasible": 0, "seconds": 0.0})
+        lv = levels.setdefault(b["level"], {"count": 0, "feasible": 0, "seconds": 0.0,
+                                            "limited": 0})
         lv["count"] += b["count"]
         lv["seconds"] += b["seconds"]
+        lv["limited"] += b["limited"]
         if b["feasible"]:
             lv["feasible"] += b["count"]
     for lv in levels.values():
         lv["mean_seconds"] = lv["seconds"] / lv["count"] if lv["count"] else None
     costs = [s["cost"] for s in solutions]
+    stats = summary.get("stats") or {}
+    search = {key: stats.get(name) for key, name in (
+        ("nodes", "nodes"), ("expanded", "expanded"), ("generalised_pruned", "generalisedPruned"),
+        ("elapsed", "elapsed")) if isinstance(stats.get(name), (int, float))}
     return {
         "search_status": summary.get("status"),
+        "finished": summary.get("finished"),
+        "search": search,
         "num_solutions": len(solutions),
         "first_solution_time": solutions[0]["time"] if solutions else None,
         "best_cost": min(costs) if costs else None,

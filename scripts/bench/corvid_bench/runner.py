@@ -15,6 +15,9 @@ from .hostinfo import host_info, now_iso
 from .progress import Progress
 
 POLL_SECONDS = 0.05
+# Summing a group's memory reads /proc/*/stat of every process: at 50 ms that alone cost a
+# tenth of a core on a busy host, so memory is measured every quarter second.
+MEMORY_POLL_SECONDS = 0.25
 TERM_TO_KILL_SECONDS = 1.0
 VERIFY_SECONDS = 120
 
@@ -139,6 +142,7 @@ class ActiveRun:
         self.killed_for = None
         self.kill_sent = None
         self.max_rss = 0
+        self.rss_checked = -MEMORY_POLL_SECONDS
         try:
             self.proc = subprocess.Popen(self.argv, cwd=self.workdir, env=env,
                                          stdin=subprocess.DEVNULL, stdout=self.stdout,
@@ -163,8 +167,11 @@ class ActiveRun:
             self.proc.returncode = os.waitstatus_to_exitcode(status)
             _kill_group(self.proc.pid, signal.SIGKILL)  # orphans the planner left behind
             return self.proc.returncode, rusage
-        rss = group_rss_bytes(self.proc.pid)
-        self.max_rss = max(self.max_rss, rss)
+        rss = 0
+        if now - self.rss_checked >= MEMORY_POLL_SECONDS:
+            self.rss_checked = now
+            rss = group_rss_bytes(self.proc.pid)
+            self.max_rss = max(self.max_rss, rss)
         if self.killed_for is None:
             if now - self.start > suite.time_limit + suite.grace:
                 self.killed_for = exit_codes.EXIT_CODE_NAMES[exit_codes.TIMEOUT]
@@ -295,7 +302,7 @@ def run_suite(suite, out_dir, runs, jobs, progress_stream=sys.stderr, quiet=Fals
     todo = pending_runs(suite, out_dir, runs)
     host = host_info(suite.corvid)
     progress = Progress(len(runs), len(runs) - len(todo), jobs, suite.time_limit,
-                        progress_stream, quiet)
+                        progress_stream, quiet, pending=[r.planner.name for r in todo])
     active = []
     interrupted = []
 
@@ -308,6 +315,7 @@ def run_suite(suite, out_dir, runs, jobs, progress_stream=sys.stderr, quiet=Fals
         while (queue or active) and not interrupted:
             while queue and len(active) < jobs:
                 active.append(ActiveRun(suite, queue.pop(0), out_dir))
+                progress.started(active[-1].run.id, active[-1].run.planner.name)
             still = []
             for a in active:
                 rc, rusage = a.check(suite)
