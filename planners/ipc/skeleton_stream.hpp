@@ -16,7 +16,9 @@
 ///   // stream.calls() records which planner proposed what and how long each call took.
 /// \endcode
 /// Built-in planners solve the reformulated grounded task directly; external ones are given
-/// it as propositional PDDL (translators/export/ground_writer.hpp), so any IPC planner works.
+/// it as propositional PDDL (translators/export/ground_writer.hpp), so any IPC planner works;
+/// the `strips` preset gets the npm planner's dialect (strips_ground_writer.hpp).
+/// `corvid solve --planner` drives a stream with the geometric bounds: src/lgp/stream_search.hpp.
 
 #include <memory>
 #include <optional>

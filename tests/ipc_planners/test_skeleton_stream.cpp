@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
 #include "planners/ipc/external_planner.hpp"
 #include "planners/ipc/forbid_plans.hpp"
 #include "planners/ipc/process_runner.hpp"
 #include "planners/ipc/skeleton_stream.hpp"
+#include "planners/ipc/strips_ground_writer.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
 #include "translators/validate/validator.hpp"
@@ -147,6 +149,59 @@ TEST(SkeletonStream, WorksThroughAnExternalProcess) {
   EXPECT_EQ(distinct.size(), 3u);
   EXPECT_DOUBLE_EQ(plans[0].cost, 6);
   for (const auto& c : stream.calls()) EXPECT_GT(c.seconds, 0);
+}
+
+TEST(SkeletonStream, WorksWithTheNpmStripsPlannerThroughItsGroundDialect) {
+  const std::string module = std::string(CORVID_SOURCE_DIR) + "/scripts/strips-planner/node_modules/strips";
+  if (corvid::external::findOnPath("node").empty() || !std::filesystem::exists(module))
+    GTEST_SKIP() << "node or the npm strips package is missing";
+  corvid::external::registerExternalPlanners();
+  auto l = load(kBlocks + "domain.pddl", kBlocks + "probBLOCKS-4-0.pddl");
+  SkeletonStream stream(l.task, corvid::planners::makePlanner("external:strips"));
+  corvid::planners::Limits limits;
+  limits.timeSeconds = 120;
+  auto first = stream.next(limits);
+  ASSERT_TRUE(first) << stream.calls().back().message;
+  expectValid(l, *first);
+  EXPECT_EQ(first->steps.size(), 6u);  // breadth-first: optimal in length
+  std::vector<corvid::task::OperatorId> prefix(first->steps.begin(), first->steps.begin() + 1);
+  stream.forbidPrefix(prefix);
+  auto second = stream.next(limits);
+  ASSERT_TRUE(second) << stream.calls().back().message;
+  expectValid(l, *second);
+  EXPECT_NE(second->steps[0], prefix[0]);
+  EXPECT_EQ(stream.calls()[1].forbiddenPrefixes, 1);
+  EXPECT_EQ(stream.calls()[1].planner, "external:strips");
+}
+
+TEST(StripsGroundWriter, OpensEveryActionWithTheTokenAndMapsPlansBack) {
+  auto l = load(kData + "tokens-domain.pddl", kData + "tokens-one.pddl");
+  // Streams write the reformulated task, whose operators are named o0, o1, ...
+  auto f = corvid::external::forbidPlans(l.task, {}, {});
+  std::string why;
+  auto t = corvid::external::writeStripsGroundTask(f.task, &why);
+  ASSERT_TRUE(t) << why;
+  EXPECT_NE(t->domainText.find(":parameters (?x - object)\n    :precondition (and (tok ?x)"),
+            std::string::npos)
+      << t->domainText;
+  EXPECT_NE(t->domainText.find(":effect (and (tok ?x)"), std::string::npos);
+  EXPECT_EQ(t->domainText.find("-ground"), std::string::npos) << "hyphenated names";
+  EXPECT_NE(t->problemText.find("(:objects t - object)"), std::string::npos);
+  std::string name;
+  std::vector<std::string> args;
+  ASSERT_TRUE(t->mapStepBack("o0", {"t"}, &name, &args));
+  EXPECT_EQ(name, "o0");
+  EXPECT_TRUE(args.empty());
+}
+
+TEST(StripsGroundWriter, RefusesConditionalEffectsAndSaysSo) {
+  auto l = load(kBlocks + "domain.pddl", kBlocks + "probBLOCKS-4-0.pddl");
+  l.task.operators[0].effects[0].condition.push_back({0, false});
+  std::string why;
+  EXPECT_FALSE(corvid::external::writeStripsGroundTask(l.task, &why));
+  EXPECT_NE(why.find("takes no conditional effects; operator " + l.task.operators[0].str()),
+            std::string::npos)
+      << why;
 }
 
 }  // namespace
