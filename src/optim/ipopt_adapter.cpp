@@ -56,6 +56,8 @@ IpoptAdapter::IpoptAdapter(const Problem& problem, const Eigen::VectorXd& x0,
         }
       }
     }
+    for (size_t k = 0; k < hessRow_.size(); ++k)
+      if (hessRow_[k] == hessCol_[k]) hessDiagonal_.push_back(static_cast<int>(k));
     if (options.constraintCurvature) {
       const auto& terms = problem.terms();
       for (size_t t = 0; t < terms.size(); ++t) {
@@ -222,6 +224,11 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Num
   for (const HessPair& p : hessPairs_) {
     values[p.index] += 2.0 * objFactor * J[p.entryA] * J[p.entryB];
   }
+  if (options_.cycleDamping) {
+    updateDamping(x);
+    if (rho_ > 0)
+      for (int k : hessDiagonal_) values[k] *= 1.0 + rho_;
+  }
   if (lambda == nullptr) return true;
   for (size_t i = 0; i < curvature_.size(); ++i) {
     const CurvatureTerm& ct = curvature_[i];
@@ -240,6 +247,32 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Num
     for (size_t k = 0; k < ct.index.size(); ++k) values[ct.index[k]] += H(ct.localA[k], ct.localB[k]);
   }
   return true;
+}
+
+void IpoptAdapter::updateDamping(const Ipopt::Number* x) {
+  const Eigen::Map<const Eigen::VectorXd> xv(x, n_);
+  if (dampHaveX_ && xv == dampX_) return;  // the same iterate again (e.g. restoration)
+  if (!dampHaveX_) {
+    dampX_ = xv;
+    dampHaveX_ = true;
+    return;
+  }
+  const Eigen::VectorXd step = xv - dampX_;
+  dampX_ = xv;
+  bool reversed = false;
+  if (dampHaveStep_) {
+    const double denom = step.norm() * dampStep_.norm();
+    reversed = denom > 0 && step.dot(dampStep_) < -0.8 * denom;
+  }
+  dampStep_ = step;
+  dampHaveStep_ = true;
+  reversals_ = reversed ? reversals_ + 1 : 0;
+  if (reversals_ >= 2) {
+    rho_ = rho_ > 0 ? std::min(4.0 * rho_, 1e4) : 1.0;
+  } else if (!reversed && rho_ > 0) {
+    rho_ /= 4.0;
+    if (rho_ < 1e-3) rho_ = 0;
+  }
 }
 
 void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,

@@ -79,6 +79,13 @@ class IpoptAdapter : public Ipopt::TNLP {
   std::vector<int> jacRow_, jacCol_;
   std::vector<int> hessRow_, hessCol_;
   std::vector<HessPair> hessPairs_;
+  std::vector<int> hessDiagonal_;  // Hessian entries on the diagonal
+  // Cycle damping: the last two Hessian points, the step between them, the state.
+  Eigen::VectorXd dampX_, dampStep_;
+  bool dampHaveX_ = false, dampHaveStep_ = false;
+  int reversals_ = 0;
+  double rho_ = 0.0;
+  void updateDamping(const Ipopt::Number* x);
   Eigen::VectorXd cachedX_;
   bool cacheValid_ = false;
   bool evalOk_ = false;

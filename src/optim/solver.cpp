@@ -7,6 +7,26 @@
 
 #include "optim/ipopt_adapter_internal.hpp"
 
+#ifdef CORVID_IPOPT_MONOTONIC_TIMERS
+#include <IpUtils.hpp>
+#include <time.h>
+
+// Ipopt 3.11 times every sub-task of an iteration with CpuTime() and SysTime(), each a
+// getrusage system call: about 400 per iteration, measured as 30 % of a 6-iteration P1 solve
+// on this virtual machine. libipopt calls them through its PLT, so these definitions in the
+// executable take their place: a monotonic clock read in user space (vDSO) and no system
+// time. Ipopt's own timing statistics and max_cpu_time then measure wall time, which is
+// what SolverOptions::timeLimit means anyway.
+namespace Ipopt {
+Number CpuTime() {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<Number>(t.tv_sec) + 1e-9 * static_cast<Number>(t.tv_nsec);
+}
+Number SysTime() { return 0.0; }
+}  // namespace Ipopt
+#endif
+
 namespace corvid::optim {
 
 std::string SolverOptions::validate() const {
@@ -20,6 +40,9 @@ std::string SolverOptions::validate() const {
   if (!(muInit > 0)) out << "muInit must be positive. ";
   if (printLevel < 0 || printLevel > 12) out << "printLevel must be in 0..12. ";
   if (linearSolver.empty()) out << "linearSolver must be named. ";
+  if (mumpsMemoryPercent < 0) out << "mumpsMemoryPercent must be >= 0. ";
+  for (const auto& [name, value] : ipoptOptions)
+    if (name.empty()) out << "ipoptOptions has an option without a name. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (stallIterations < 0) out << "stallIterations must be >= 0. ";
   if (!(stallRelativeDecrease >= 0)) out << "stallRelativeDecrease must be >= 0. ";
@@ -109,6 +132,36 @@ const char* statusMessage(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+/// Sets one option by its registered type; empty on success, else why not.
+std::string setIpoptOption(Ipopt::IpoptApplication& app, const std::string& name,
+                           const std::string& value) {
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(reg)) return "unknown Ipopt option '" + name + "'";
+  Ipopt::OptionsList& o = *app.Options();
+  bool ok = false;
+  try {
+    size_t used = 0;
+    switch (reg->Type()) {
+      case Ipopt::OT_Integer: {
+        const int v = std::stoi(value, &used);
+        ok = used == value.size() && o.SetIntegerValue(name, v);
+        break;
+      }
+      case Ipopt::OT_Number: {
+        const double v = std::stod(value, &used);
+        ok = used == value.size() && o.SetNumericValue(name, v);
+        break;
+      }
+      default:
+        ok = o.SetStringValue(name, value);
+        break;
+    }
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  return ok ? "" : "Ipopt option '" + name + "' does not accept '" + value + "'";
+}
+
 }  // namespace
 
 SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
@@ -149,12 +202,23 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   o.SetNumericValue("mu_init", options.muInit);
   o.SetStringValue("mu_strategy", options.adaptiveMu ? "adaptive" : "monotone");
   o.SetStringValue("linear_solver", options.linearSolver);
+  if (options.linearSolver == "mumps")
+    o.SetIntegerValue("mumps_mem_percent", options.mumpsMemoryPercent);
   o.SetStringValue("hessian_approximation",
                    options.hessian == HessianMode::kGaussNewton ? "exact" : "limited-memory");
   if (options.warmStart && warm) {
     o.SetStringValue("warm_start_init_point", "yes");
     o.SetNumericValue("warm_start_bound_push", 1e-6);
     o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  }
+
+  for (const auto& [name, value] : options.ipoptOptions) {
+    std::string why = setIpoptOption(*app, name, value);
+    if (!why.empty()) {
+      result.status = SolverStatus::kInvalidProblem;
+      result.message = why;
+      return result;
+    }
   }
 
   Ipopt::ApplicationReturnStatus status = app->Initialize();

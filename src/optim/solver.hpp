@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "optim/problem.hpp"
 
@@ -39,9 +41,25 @@ struct SolverOptions {
   int stallIterations = 0;
   double stallRelativeDecrease = 1e-3;
   double stallConstraintTolerance = 1e-4;
+  /// Levenberg-Marquardt damping against two-cycles (kGaussNewton only): when the accepted
+  /// steps of consecutive iterations reverse direction (cosine below -0.8) twice in a row,
+  /// the Gauss-Newton diagonal is scaled by (1 + rho), rho starting at 1 and growing 4x per
+  /// further reversal up to 1e4, shrinking 4x per iteration without one (off below 1e-3).
+  /// A Gauss-Newton Hessian that ignores the constraints' curvature can make Ipopt jump
+  /// between two points with full steps for dozens of iterations; damping shortens the
+  /// steps of exactly those iterations and leaves every other iteration untouched.
+  bool cycleDamping = false;
   bool warmStart = false;  ///< use the multipliers passed to solve() (warm_start_init_point)
   int printLevel = 0;      ///< Ipopt print_level; 0 keeps Ipopt silent
   std::string linearSolver = "mumps";
+  /// MUMPS workspace head-room in percent of its estimate (Ipopt's mumps_mem_percent, whose
+  /// default 1000 makes every factorisation allocate and touch ten times the memory it
+  /// needs; Ipopt raises the value by itself when MUMPS runs short).
+  int mumpsMemoryPercent = 5;
+  /// Further Ipopt options by name and value, applied after all of the above (so they win).
+  /// Values are converted to the option's registered type (string, integer or number); an
+  /// unknown name or a malformed value makes solve() return kInvalidProblem.
+  std::vector<std::pair<std::string, std::string>> ipoptOptions;
 
   /// Empty when valid, otherwise what is wrong (one sentence per problem).
   std::string validate() const;

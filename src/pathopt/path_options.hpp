@@ -50,7 +50,8 @@ struct PathOptions {
   /// Wall-clock limit per bound solve in seconds (P3 with its P2 initialisation counts once).
   double timeLimit = 10.0;
   /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
-  /// adaptive barrier update (fewer iterations on the physics scenes) and the stall stop
+  /// adaptive barrier update (fewer iterations on the physics scenes), the damping of
+  /// two-cycles (P3 at 40 slices per phase: 51 instead of 89 iterations) and the stall stop
   /// (15 iterations within 1e-4 violation and 1e-4 relative cost change: with the
   /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum).
   optim::SolverOptions solver = defaultSolverOptions();
@@ -58,6 +59,7 @@ struct PathOptions {
   static optim::SolverOptions defaultSolverOptions() {
     optim::SolverOptions s;
     s.adaptiveMu = true;
+    s.cycleDamping = true;
     s.stallIterations = 15;
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;

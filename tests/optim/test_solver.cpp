@@ -261,3 +261,60 @@ TEST(Solver, ReportsNameStatusAndSizes) {
 
 }  // namespace
 }  // namespace corvid::optim
+
+namespace corvid::optim {
+namespace {
+
+// Dennis and Schnabel's large-residual example: r = (x + 1, lambda x^2 + x - 1), minimum at
+// x = 0. For |lambda| > 1 the Gauss-Newton step overshoots and alternates around it.
+Problem largeResidual(double lambda) {
+  Problem p;
+  p.addVariables("x", 1);
+  p.addTerm(makeTerm("dennis", 2, {0},
+                     [lambda](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] + 1;
+                       v[1] = lambda * x[0] * x[0] + x[0] - 1;
+                       j(0, 0) = 1;
+                       j(1, 0) = 2 * lambda * x[0] + 1;
+                     }),
+            TermKind::kCost);
+  return p;
+}
+
+TEST(CycleDamping, StopsGaussNewtonAlternatingAroundALargeResidualMinimum) {
+  for (double lambda : {-2.0, -4.0}) {
+    SolverOptions plain;
+    plain.tolerance = 1e-9;
+    plain.acceptableTolerance = 1e-9;
+    SolverOptions damped = plain;
+    damped.cycleDamping = true;
+    const SolverResult a = solve(largeResidual(lambda), Eigen::VectorXd::Constant(1, 0.5), plain);
+    const SolverResult b = solve(largeResidual(lambda), Eigen::VectorXd::Constant(1, 0.5), damped);
+    ASSERT_EQ(b.status, SolverStatus::kConverged) << b.fullReport();
+    EXPECT_NEAR(b.x[0], 0.0, 1e-5) << "lambda " << lambda;
+    EXPECT_LT(b.iterations, a.iterations) << "lambda " << lambda << ": plain " << a.briefReport()
+                                          << ", damped " << b.briefReport();
+  }
+}
+
+TEST(IpoptOptions, AreAppliedByTypeAndRejectedWhenUnknownOrMalformed) {
+  SolverOptions o;
+  o.ipoptOptions = {{"max_iter", "2"}};
+  SolverResult r = solve(rosenbrock(), Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kIterationLimit) << r.fullReport();
+  EXPECT_EQ(r.iterations, 2);
+  o.ipoptOptions = {{"bound_push", "0.5"}, {"mu_oracle", "probing"}, {"mumps_pivot_order", "0"}};
+  r = solve(rosenbrock(), Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  o.ipoptOptions = {{"no_such_option", "1"}};
+  r = solve(rosenbrock(), Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kInvalidProblem);
+  EXPECT_NE(r.message.find("no_such_option"), std::string::npos) << r.message;
+  o.ipoptOptions = {{"max_iter", "two"}};
+  r = solve(rosenbrock(), Eigen::Vector2d(-1.2, 1.0), o);
+  EXPECT_EQ(r.status, SolverStatus::kInvalidProblem);
+  EXPECT_NE(r.message.find("max_iter"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace corvid::optim
