@@ -34,6 +34,11 @@ class Progress:
         self.last_line = ""
         self.last_print = 0.0
 
+    def known(self, planner, wall_time):
+        """A run finished before (a resumed suite): its time informs the estimate."""
+        self.durations.append(wall_time)
+        self.by_planner.setdefault(planner, []).append(wall_time)
+
     def started(self, run_id, planner):
         if self.waiting.get(planner):
             self.waiting[planner] -= 1

@@ -303,6 +303,12 @@ def run_suite(suite, out_dir, runs, jobs, progress_stream=sys.stderr, quiet=Fals
     host = host_info(suite.corvid)
     progress = Progress(len(runs), len(runs) - len(todo), jobs, suite.time_limit,
                         progress_stream, quiet, pending=[r.planner.name for r in todo])
+    pending_ids = {r.id for r in todo}
+    for run in runs:
+        rec = None if run.id in pending_ids else records.load_record(
+            records.record_path(out_dir, run.id))
+        if rec and rec.get("wall_time") is not None:
+            progress.known(run.planner.name, rec["wall_time"])
     active = []
     interrupted = []
 
