@@ -16,6 +16,7 @@ import glob
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -141,6 +142,11 @@ class RealLgpSuite(unittest.TestCase):
             md = f.read()
         cost = ("%.2f" % self.record(LGP_RUN)["cost"]).rstrip("0").rstrip(".")
         self.assertIn("| rss18/p4 | - | 1/1, cost %s, " % cost, md)
+        p2 = ("%.2f" % self.record(LGP_RUN)["lgp"]["solutions"][0]["p2_cost"]).rstrip("0")
+        # The LGP table: one feasible evaluation per level, none stopped at a limit, verified.
+        self.assertRegex(md, r"\| %s \| success \| 1 \| [\d.]+ \| %s \| %s \| "
+                             r"1/1, [\d.]+s \| 1/1, [\d.]+s \| 1/1, [\d.]+s \| 1/1 \| [\d.]+ \|"
+                         % (re.escape(LGP_RUN), re.escape(cost), re.escape(p2.rstrip("."))))
         gallery = "work/%s/out/gallery.html" % LGP_RUN
         self.assertIn("- [%s](%s): 1 solutions, best cost %s" % (LGP_RUN, gallery, cost), md)
         with open(os.path.join(self.out, gallery)) as f:

@@ -77,7 +77,41 @@ def tables(records):
         rows.append(row)
     out.append(("Problems (solved runs/runs, best cost, mean time to solution)",
                 ["problem"] + planners + ["best known cost"], rows))
+    lgp_rows = lgp_table(records)
+    if lgp_rows:
+        out.append(("LGP runs (bounds: feasible/evaluations, mean seconds, stopped at a limit)",
+                    ["run", "status", "solutions", "first solution [s]", "best cost",
+                     "P2 of best", "P1", "P2", "P3", "verified", "CPU [s]"], lgp_rows))
     return out
+
+
+def _bounds_cell(level):
+    if not level or not level.get("count"):
+        return "-"
+    text = "%d/%d, %ss" % (level["feasible"], level["count"], _fmt(level.get("mean_seconds")))
+    return text + (", %d lim" % level["limited"] if level.get("limited") else "")
+
+
+def lgp_table(records):
+    """One row per LGP run: its search result and bound statistics."""
+    rows = []
+    for r in sorted(records, key=lambda r: (r["domain"], r["problem"], r["planner"], r["seed"])):
+        lgp = r.get("lgp")
+        if r.get("kind") != "lgp" and not lgp:
+            continue
+        lgp = lgp or {}
+        sols = lgp.get("solutions") or []
+        best = min(sols, key=lambda s: s["cost"]) if sols else {}
+        bounds = lgp.get("bounds") or {}
+        verify = r.get("verify")
+        rows.append([r["run_id"], r["status"], lgp.get("num_solutions", 0),
+                     _fmt(lgp.get("first_solution_time")), _fmt(lgp.get("best_cost")),
+                     _fmt(best.get("p2_cost")),
+                     _bounds_cell(bounds.get("P1")), _bounds_cell(bounds.get("P2")),
+                     _bounds_cell(bounds.get("P3")),
+                     "%d/%d" % (verify["passed"], verify["checked"]) if verify else "-",
+                     _fmt(r.get("cpu_time"), 1)])
+    return rows
 
 
 def markdown(records, suite_info, galleries=()):
@@ -109,7 +143,7 @@ def html_report(records, suite_info, plots=(), galleries=()):
              "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;"
              "margin-bottom:2em}td,th{border:1px solid #bbb;padding:3px 8px}"
              "td{text-align:right}td:first-child{text-align:left}th{background:#eee}"
-             "img{max-width:48%;margin:4px}</style></head><body>",
+             "img{max-width:100%;margin:4px 0 16px}</style></head><body>",
              "<h1>Benchmark %s</h1>" % e(suite_info["name"]),
              "<p>%d runs, time limit %s s, memory limit %s MiB, seeds %s; host %s, %s; %s.</p>"
              % (len(records), _fmt(suite_info["time_limit"]), suite_info["memory_limit"],
@@ -128,6 +162,7 @@ def html_report(records, suite_info, plots=(), galleries=()):
         parts.append("</ul>")
     if plots:
         parts.append("<h2>Plots</h2>")
-        parts += ["<img src='%s' alt='%s'>" % (e(p), e(p)) for p in plots]
+        parts += ["<div><a href='%s'><img src='%s' alt='%s'></a></div>" % (e(p), e(p), e(p))
+                  for p in plots]
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
