@@ -5,7 +5,8 @@ if(NOT CORVID_DEBIAN_PYTHON)
   message(WARNING "tests/bench: /usr/bin/python3 not found; harness tests skipped")
   return()
 endif()
-foreach(t ExitCodeTable SuiteFile Parsers Scores Runs.test_parallel_runs_limits_and_statuses
+foreach(t ExitCodeTable SuiteFile Parsers Scores ProgressEstimate
+          Runs.test_parallel_runs_limits_and_statuses
           Runs.test_one_job_at_a_time Runs.test_resume_after_interrupt
           Runs.test_resume_after_sigkill_kills_leftover_runs Runs.test_ompl_log
           Runs.test_slurm_array Runs.test_plots Runs.test_report_links_the_plots_and_views)

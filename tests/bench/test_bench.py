@@ -280,6 +280,25 @@ class Scores(unittest.TestCase):
         self.assertIn("<td>0.83</td>", html)
 
 
+class ProgressEstimate(unittest.TestCase):
+    def test_time_left_per_planner(self):
+        from corvid_bench.progress import Progress
+        import io
+        p = Progress(6, 2, 2, 60.0, io.StringIO(), pending=["fast", "fast", "slow", "slow"])
+        p.known("fast", 0.1)   # finished by an earlier, interrupted invocation
+        p.known("fast", 0.3)
+        # 2 fast runs at their mean 0.2 s, 2 slow runs at the limit (none finished), 2 jobs.
+        self.assertAlmostEqual(p.eta_seconds(0), (2 * 0.2 + 2 * 60.0) / 2)
+        p.started("f1", "fast")
+        p.finished({"run_id": "f1", "planner": "fast", "wall_time": 0.5, "status": "success"})
+        p.started("s1", "slow")
+        p.running["s1"] = ("slow", time.monotonic() - 20.0)  # it has run for 20 s
+        self.assertAlmostEqual(p.eta_seconds(1), (0.3 + 60.0 + 40.0) / 2, places=1)
+        p.finished({"run_id": "s1", "planner": "slow", "wall_time": 50.0, "status": "timeout"})
+        self.assertAlmostEqual(p.eta_seconds(0), (0.3 + 50.0) / 2)
+        self.assertIn("4/6 done", p.line(0))
+
+
 class Runs(Workspace):
     def test_parallel_runs_limits_and_statuses(self):
         rv = os.path.join(self.dir, "rendezvous")
