@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "pathopt/ompl_init.hpp"
 #include "pathopt/path_problem.hpp"
 
 namespace corvid::pathopt {
@@ -99,7 +100,15 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
                        const Eigen::VectorXd* coarseX, double timeLimit) {
   const auto start = std::chrono::steady_clock::now();
   PathProblem pp(scene, skeleton, level, options, coarse, coarseX);
-  BoundResult r = solveBuilt(pp, pp.initialGuess(), options, timeLimit);
+  Eigen::VectorXd x0 = pp.initialGuess();
+  std::string init;
+  if (level == BoundLevel::kPath && options.omplInit && coarseX) {
+    OmplInitReport rep;
+    x0 = omplInitialGuess(scene, skeleton, options, *coarseX, x0, &rep);
+    init = " (" + rep.summary() + ")";
+  }
+  BoundResult r = solveBuilt(pp, x0, options, timeLimit);
+  r.message += init;
   const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double left = timeLimit > 0 ? timeLimit - used : 0;
   if (r.feasible || !options.curvatureFallback || (timeLimit > 0 && left < 0.05 * timeLimit))
@@ -107,7 +116,8 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   PathOptions other = options;
   other.numericCurvature = !options.numericCurvature;
   PathProblem retry(scene, skeleton, level, other, coarse, coarseX);
-  BoundResult r2 = solveBuilt(retry, retry.initialGuess(), other, timeLimit > 0 ? left : 0);
+  BoundResult r2 = solveBuilt(retry, x0, other, timeLimit > 0 ? left : 0);
+  r2.message += init;
   r2.iterations += r.iterations;
   const double v1 = r.equalityViolation + r.inequalityViolation;
   const double v2 = r2.equalityViolation + r2.inequalityViolation;

@@ -19,6 +19,8 @@ std::string PathOptions::validate() const {
     out << "collisionCandidateDistance must be at least collisionMargin. ";
   if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
+  if (!(omplTimeLimit > 0)) out << "omplTimeLimit must be positive. ";
+  if (!(omplResolution > 0)) out << "omplResolution must be positive. ";
   const std::string s = solver.validate();
   if (!s.empty()) out << "solver: " << s << " ";
   std::string r = out.str();

@@ -72,8 +72,17 @@ struct PathOptions {
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
-  /// Seed for randomised parts. The solves are deterministic today (no random restarts), so
-  /// the value does not change results; it is kept so callers can record it.
+  /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
+  /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
+  /// P3 then starts from the shortcut and resampled paths instead of straight lines.
+  bool omplInit = false;
+  /// Seconds of RRTConnect per segment (a bound spends at most half its timeLimit on it).
+  double omplTimeLimit = 1.0;
+  /// Joint-space distance between collision checks along a planned motion (rad).
+  double omplResolution = 0.02;
+  /// Seed for randomised parts: the OMPL initialisation (deterministic for a fixed seed as
+  /// long as RRTConnect finishes within omplTimeLimit). The solves themselves are
+  /// deterministic.
   unsigned seed = 0;
 
   /// Empty when valid, else what is wrong.
