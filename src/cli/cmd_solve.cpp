@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
   long long seed = 1;
-  bool quiet = false, noCollisions = false, noGeneralise = false;
+  bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
                  "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
@@ -100,6 +100,9 @@ int run(int argc, char** argv) {
               "evaluate this skeleton at P1-P3 instead of searching, e.g. \"(grasp gripperR "
               "stick) (push stickTip redBall table) (grasp gripperL redBall)\"");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
+  args.flag("ompl-init", &omplInit,
+            "start P3 from robot motions made collision-free with OMPL RRTConnect "
+            "between the P2 keyframes (docs/pathopt.md)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
   args.flag("quiet", &quiet, "no progress on stderr");
   if (!args.parse(argc, argv)) return 0;
@@ -153,6 +156,8 @@ int run(int argc, char** argv) {
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;
+  po.omplInit = omplInit;
+  po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
   lgp::PathoptEvaluator evaluator(scene, lgpTask, po);
