@@ -3,7 +3,8 @@
 // P2 < 30 ms, P3 at 20 slices per phase < 300 ms, P3 growing about linearly with the slices
 // per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
 // _LBFGS and _Curvature variants compare the Hessian choices (default: Gauss-Newton without
-// the numeric constraint curvature, which is the fallback).
+// the numeric constraint curvature, which is the fallback), _Ompl starts P3 from the OMPL
+// initialisation, _Undamped switches the two-cycle damping off.
 
 #include <benchmark/benchmark.h>
 
@@ -37,13 +38,15 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kCurvature };
+enum class Variant { kDefault, kLbfgs, kCurvature, kOmpl, kUndamped };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
   o.slicesPerPhase = slices;
   if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
   if (v == Variant::kCurvature) o.numericCurvature = true;
+  if (v == Variant::kOmpl) o.omplInit = true;
+  if (v == Variant::kUndamped) o.solver.cycleDamping = false;
   return o;
 }
 
@@ -87,6 +90,16 @@ void BM_P3_GraspPlace_Curvature(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kCurvature, static_cast<int>(s.range(0)));
 }
 
+void BM_P3_GraspPlace_Ompl(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kOmpl, static_cast<int>(s.range(0)));
+}
+void BM_P2_GraspPlace_Undamped(benchmark::State& s) {
+  run(s, BoundLevel::kSequence, Variant::kUndamped, 20);
+}
+void BM_P3_GraspPlace_Undamped(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kUndamped, static_cast<int>(s.range(0)));
+}
+
 BENCHMARK(BM_P1_GraspPlace)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
@@ -95,6 +108,9 @@ BENCHMARK(BM_P2_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_LBFGS)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Curvature)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Curvature)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
