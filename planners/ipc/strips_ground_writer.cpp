@@ -30,7 +30,8 @@ std::optional<exporter::ExportedTask> writeStripsGroundTask(const task::GroundTa
     return std::string(l.negated ? "(n" : "(f") + std::to_string(l.fact) + ")";
   };
   std::ostringstream d;
-  d << "(define (domain corvidground)\n  (:requirements :strips :typing)\n  (:predicates (tok ?x - object)";
+  d << "(define (domain corvidground)\n  (:requirements :strips :typing)\n  (:predicates (tok ?x - "
+       "object)";
   for (int f = 0; f < t.numFacts(); ++f) {
     d << " (f" << f << ")";
     if (negated.count(f)) d << " (n" << f << ")";
@@ -39,7 +40,8 @@ std::optional<exporter::ExportedTask> writeStripsGroundTask(const task::GroundTa
   exporter::CompatTask names;
   names.stripsProfile = true;
   for (const auto& o : t.operators) {
-    d << "  (:action " << o.name << "\n    :parameters (?x - object)\n    :precondition (and (tok ?x)";
+    d << "  (:action " << o.name
+      << "\n    :parameters (?x - object)\n    :precondition (and (tok ?x)";
     for (const auto& l : o.precondition) d << " " << lit(l);
     d << ")\n    :effect (and (tok ?x)";
     std::set<task::FactId> added;

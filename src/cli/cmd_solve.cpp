@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
   std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
   double timeLimit = 60, phaseDuration = 0.5;
   double levelLimit[3] = {2, 5, 20};
-  int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
+  int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   ArgParser args("corvid solve",
@@ -91,6 +91,10 @@ int run(int argc, char** argv) {
               "'external:CMD {domain} {problem} {plan}' (an IPC planner, see docs/external.md), "
               "or a built-in classical planner spec such as 'astar(lmcut)' (a skeleton stream "
               "with infeasible prefixes forbidden)");
+  args.option("lookahead", &lookahead,
+              "with a task planner: planner calls per round; the round's skeletons are "
+              "evaluated together, P2/P3 in parallel batches ordered by bound cost",
+              1, 1000);
   args.option("parallel", &parallel,
               "how bound solves run in parallel: child processes (safe with Ipopt's MUMPS, "
               "which is not thread-safe) or threads",
@@ -212,7 +216,8 @@ int run(int argc, char** argv) {
       info.plannerCalls = nullptr;
     };
     lgp::StreamSearchResult sr =
-        lgp::solveSkeletonStream(lgpTask, evaluator, stream, so, onStreamSolution);
+        lgp::solveSkeletonStream(lgpTask, evaluator, stream, so, onStreamSolution,
+                                 lgp::StreamOptions{lookahead});
     plannerExit = streamExitCode(sr, planner);
     result = std::move(sr.search);
     plannerCalls = std::move(sr.plannerCalls);

@@ -36,10 +36,10 @@ void evaluateBoundJobs(const std::vector<std::unique_ptr<BoundWorker>>& workers,
   for (auto& t : threads) t.join();
 }
 
-BoundRecord boundRecord(int node, const pathopt::Skeleton& sk, int level,
-                        const BoundOutcome& o, double time) {
-  return BoundRecord{node,         skeletonText(sk), level,     o.feasible, o.cost,
-                     o.eqViolation, o.ineqViolation,  o.iterations, o.seconds, time,
+BoundRecord boundRecord(int node, const pathopt::Skeleton& sk, int level, const BoundOutcome& o,
+                        double time) {
+  return BoundRecord{node,          skeletonText(sk), level,        o.feasible, o.cost,
+                     o.eqViolation, o.ineqViolation,  o.iterations, o.seconds,  time,
                      o.status};
 }
 
@@ -54,8 +54,9 @@ void addBoundRecord(SearchResult& result, const BoundRecord& record) {
 Solution makeSolution(int node, const std::vector<task::OperatorId>& operators,
                       const pathopt::Skeleton& sk, double symbolicCost, const double boundCost[3],
                       const BoundOutcome& p3, double time) {
-  return Solution{node,      time,           p3.cost,    symbolicCost,
-                  {boundCost[0], boundCost[1], boundCost[2]}, operators, sk, p3.trajectory};
+  return Solution{
+      node,      time, p3.cost,      symbolicCost, {boundCost[0], boundCost[1], boundCost[2]},
+      operators, sk,   p3.trajectory};
 }
 
 std::uint64_t mixSeed(std::uint64_t x) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -27,8 +28,9 @@ struct Prefix {
 class StreamSearch {
  public:
   StreamSearch(const LgpTask& task, const BoundEvaluator& ev, external::SkeletonStream& stream,
-               const SearchOptions& opt, const StreamSolutionCallback& cb)
-      : task_(task), stream_(stream), opt_(opt), onSolution_(cb) {
+               const SearchOptions& opt, const StreamOptions& streamOpt,
+               const StreamSolutionCallback& cb)
+      : task_(task), stream_(stream), opt_(opt), streamOpt_(streamOpt), onSolution_(cb) {
     int n = opt.threads > 0 ? opt.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     for (int i = 0; i < n; ++i) workers_.push_back(ev.makeWorker());
@@ -44,22 +46,37 @@ class StreamSearch {
   }
 
  private:
-  /// One planner call and the evaluation of its skeleton; false when the search ends.
+  /// Up to `lookahead` planner calls, then the evaluation of their skeletons; false when the
+  /// search ends.
   bool step() {
     SearchResult& r = result_.search;
-    const double remaining = opt_.timeLimit - elapsed();
-    if (remaining <= 0) {
-      r.status = SearchStatus::kTimeLimit;
-      return false;
+    std::vector<Candidate> window;
+    bool more = true;
+    while (more && static_cast<int>(window.size()) < std::max(1, streamOpt_.lookahead)) {
+      const double remaining = opt_.timeLimit - elapsed();
+      if (remaining <= 0) {
+        r.status = SearchStatus::kTimeLimit;
+        more = false;
+        break;
+      }
+      planners::Limits limits;
+      limits.timeSeconds = remaining;
+      std::optional<planners::Plan> plan = stream_.next(limits);
+      recordCall();
+      if (!plan) {
+        more = endOfStream();
+        break;
+      }
+      ++r.stats.expanded;
+      window.push_back(candidate(plan->steps));
+      if (static_cast<int>(plan->steps.size()) > opt_.maxDepth) {
+        forbid(window.back(), static_cast<std::size_t>(opt_.maxDepth) + 1,
+               "longer than --max-depth");
+        window.pop_back();
+      }
     }
-    planners::Limits limits;
-    limits.timeSeconds = remaining;
-    std::optional<planners::Plan> plan = stream_.next(limits);
-    recordCall();
-    if (!plan) return endOfStream();
-    ++r.stats.expanded;
-    evaluate(plan->steps);
-    if (static_cast<int>(r.solutions.size()) < opt_.solutions) return true;
+    evaluate(window);
+    if (static_cast<int>(r.solutions.size()) < opt_.solutions) return more;
     r.status = SearchStatus::kSolutions;
     return false;
   }
@@ -67,8 +84,6 @@ class StreamSearch {
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
-
-  PlannerCall& call() { return result_.plannerCalls.back(); }
 
   void recordCall() {
     const auto& c = stream_.calls().back();
@@ -94,11 +109,16 @@ class StreamSearch {
     SearchResult& r = result_.search;
     switch (result_.lastStatus) {
       case planners::PlanStatus::kUnsolvable:
-      case planners::PlanStatus::kIncomplete: r.status = SearchStatus::kExhausted; break;
-      case planners::PlanStatus::kTimeout: r.status = SearchStatus::kTimeLimit; break;
+      case planners::PlanStatus::kIncomplete:
+        r.status = SearchStatus::kExhausted;
+        break;
+      case planners::PlanStatus::kTimeout:
+        r.status = SearchStatus::kTimeLimit;
+        break;
       default:
         result_.plannerFailed = true;
-        r.status = elapsed() >= opt_.timeLimit ? SearchStatus::kTimeLimit : SearchStatus::kExhausted;
+        r.status =
+            elapsed() >= opt_.timeLimit ? SearchStatus::kTimeLimit : SearchStatus::kExhausted;
         break;
     }
     return false;
@@ -121,11 +141,27 @@ class StreamSearch {
     return opt_.levelTimeLimit[li] > 0 ? std::min(remaining, opt_.levelTimeLimit[li]) : remaining;
   }
 
-  void forbid(const Ops& ops, std::size_t length, std::string verdict) {
-    Ops prefix(ops.begin(), ops.begin() + static_cast<std::ptrdiff_t>(length));
+  /// A proposed skeleton under evaluation; `call` indexes plannerCalls.
+  struct Candidate {
+    Ops ops;
+    std::size_t call = 0;
+    pathopt::Skeleton sk;
+    double symCost = 0;
+    std::vector<Prefix*> prefixes;  ///< the nodes of ops[0..k), k = 1..n
+    std::size_t infeasibleAt = 0;   ///< length of the shortest P1-infeasible prefix, 0 if none
+    std::shared_ptr<BoundOutcome> p2;
+  };
+
+  void forbid(const Candidate& c, std::size_t length, std::string verdict) {
+    Ops prefix(c.ops.begin(), c.ops.begin() + static_cast<std::ptrdiff_t>(length));
     stream_.forbidPrefix(prefix);
-    call().verdict = std::move(verdict);
-    call().forbidden = skeletonText(skeletonOf(prefix));
+    PlannerCall& pc = result_.plannerCalls[c.call];
+    pc.verdict = std::move(verdict);
+    pc.forbidden = skeletonText(skeletonOf(prefix));
+  }
+
+  void leave(const std::vector<Candidate*>& cs, const std::string& verdict) {
+    for (Candidate* c : cs) result_.plannerCalls[c->call].verdict = verdict;
   }
 
   Prefix& prefixNode(const Ops& prefix) {
@@ -134,109 +170,167 @@ class StreamSearch {
     return it->second;
   }
 
-  /// P1 of every prefix not solved before, in batches; the length of the shortest infeasible
-  /// prefix, or 0 when all are feasible (or time ran out: `cut`).
-  std::size_t evaluatePrefixes(const Ops& ops, bool* cut) {
-    const std::size_t n = ops.size();
-    std::vector<Prefix*> nodes;
-    for (std::size_t k = 1; k <= n; ++k) nodes.push_back(&prefixNode(Ops(ops.begin(), ops.begin() + k)));
-    std::size_t k = 0;
-    while (k < n) {
-      auto firstInfeasible = [&]() -> std::size_t {
-        for (std::size_t j = 0; j < n; ++j)
-          if (nodes[j]->evaluated && !nodes[j]->p1->feasible) return j + 1;
-        return 0;
-      };
-      if (std::size_t f = firstInfeasible()) return f;
-      if (elapsed() >= opt_.timeLimit) {
-        *cut = true;
-        return 0;
+  Candidate candidate(const Ops& ops) {
+    Candidate c;
+    c.ops = ops;
+    c.call = result_.plannerCalls.size() - 1;
+    c.sk = skeletonOf(ops);
+    for (auto op : ops) c.symCost += task_.stepCost[op];
+    for (std::size_t k = 1; k <= ops.size(); ++k)
+      c.prefixes.push_back(
+          &prefixNode(Ops(ops.begin(), ops.begin() + static_cast<std::ptrdiff_t>(k))));
+    return c;
+  }
+
+  static std::size_t shortestInfeasible(const Candidate& c) {
+    for (std::size_t j = 0; j < c.prefixes.size(); ++j)
+      if (c.prefixes[j]->evaluated && !c.prefixes[j]->p1->feasible) return j + 1;
+    return 0;
+  }
+
+  /// P1 of the candidates' prefixes not solved before, in batches of batchP1 in candidate and
+  /// prefix order; a candidate takes no more jobs once a prefix of it is known infeasible.
+  /// False when time ran out first.
+  bool evaluatePrefixes(std::vector<Candidate>& window) {
+    for (;;) {
+      std::vector<Prefix*> batch;
+      std::vector<const Candidate*> owner;
+      std::vector<std::size_t> length;
+      for (Candidate& c : window) {
+        if ((c.infeasibleAt = shortestInfeasible(c)) > 0) continue;
+        for (std::size_t k = 0; k < c.prefixes.size(); ++k) {
+          Prefix* p = c.prefixes[k];
+          if (p->evaluated || std::find(batch.begin(), batch.end(), p) != batch.end()) continue;
+          if (static_cast<int>(batch.size()) >= std::max(1, opt_.batchP1)) break;
+          batch.push_back(p);
+          owner.push_back(&c);
+          length.push_back(k + 1);
+        }
       }
-      std::vector<std::size_t> batch;
-      for (; k < n && static_cast<int>(batch.size()) < std::max(1, opt_.batchP1); ++k)
-        if (!nodes[k]->evaluated) batch.push_back(k);
-      if (batch.empty()) break;
+      if (batch.empty()) return true;
+      if (elapsed() >= opt_.timeLimit) return false;
       std::vector<pathopt::Skeleton> skeletons;
       std::vector<BoundJob> jobs(batch.size());
-      for (std::size_t b : batch) skeletons.push_back(skeletonOf(Ops(ops.begin(), ops.begin() + b + 1)));
       for (std::size_t i = 0; i < batch.size(); ++i) {
-        jobs[i].skeleton = &skeletons[i];
+        const Ops prefix(owner[i]->ops.begin(),
+                         owner[i]->ops.begin() + static_cast<std::ptrdiff_t>(length[i]));
+        skeletons.push_back(skeletonOf(prefix));
         jobs[i].level = pathopt::BoundLevel::kPose;
-        jobs[i].seed = seedOf(Ops(ops.begin(), ops.begin() + batch[i] + 1), 0);
+        jobs[i].seed = seedOf(prefix, 0);
         jobs[i].timeLimit = jobTimeLimit(0);
       }
+      for (std::size_t i = 0; i < batch.size(); ++i) jobs[i].skeleton = &skeletons[i];
       std::vector<BoundOutcome> outcomes;
       evaluateBoundJobs(workers_, jobs, outcomes, opt_.processes);
       for (std::size_t i = 0; i < batch.size(); ++i) {
-        Prefix& p = *nodes[batch[i]];
+        Prefix& p = *batch[i];
         p.id = static_cast<int>(++result_.search.stats.nodes);
         addBoundRecord(result_.search, boundRecord(p.id, skeletons[i], 1, outcomes[i], elapsed()));
         p.evaluated = true;
         p.p1 = std::make_shared<BoundOutcome>(std::move(outcomes[i]));
       }
     }
-    for (std::size_t j = 0; j < n; ++j)
-      if (!nodes[j]->p1->feasible) return j + 1;
-    return 0;
   }
 
-  /// One bound job on the whole skeleton at level li (1 = P2, 2 = P3).
-  BoundOutcome solveLevel(const Ops& ops, const pathopt::Skeleton& sk, int li, int node,
-                          const BoundOutcome* previous) {
-    std::vector<BoundJob> jobs(1);
-    jobs[0].skeleton = &sk;
-    jobs[0].level = static_cast<pathopt::BoundLevel>(li + 1);
-    jobs[0].seed = seedOf(ops, li);
-    jobs[0].previous = previous;
-    jobs[0].timeLimit = jobTimeLimit(li);
-    std::vector<BoundOutcome> outcomes;
+  /// Level li (1 = P2, 2 = P3) on the whole skeletons of `batch`, in parallel; outcomes[i]
+  /// belongs to batch[i].
+  void solveLevel(const std::vector<Candidate*>& batch, int li,
+                  std::vector<BoundOutcome>& outcomes) {
+    std::vector<BoundJob> jobs(batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const Candidate& c = *batch[i];
+      jobs[i].skeleton = &c.sk;
+      jobs[i].level = static_cast<pathopt::BoundLevel>(li + 1);
+      jobs[i].seed = seedOf(c.ops, li);
+      jobs[i].previous = li == 1 ? c.prefixes.back()->p1.get() : c.p2.get();
+      jobs[i].timeLimit = jobTimeLimit(li);
+    }
     evaluateBoundJobs(workers_, jobs, outcomes, opt_.processes);
-    addBoundRecord(result_.search, boundRecord(node, sk, li + 1, outcomes[0], elapsed()));
-    return std::move(outcomes[0]);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      addBoundRecord(result_.search, boundRecord(batch[i]->prefixes.back()->id, batch[i]->sk,
+                                                 li + 1, outcomes[i], elapsed()));
   }
 
-  void evaluate(const Ops& ops) {
-    if (static_cast<int>(ops.size()) > opt_.maxDepth) {
-      forbid(ops, static_cast<std::size_t>(opt_.maxDepth) + 1, "longer than --max-depth");
+  /// Orders candidates by the last bound's cost plus the symbolic cost (stable: ties keep
+  /// the planner's order).
+  static void orderBy(std::vector<Candidate*>& cs,
+                      const std::function<double(const Candidate&)>& cost) {
+    std::stable_sort(cs.begin(), cs.end(), [&](const Candidate* a, const Candidate* b) {
+      return cost(*a) + a->symCost < cost(*b) + b->symCost;
+    });
+  }
+
+  /// P1 on the prefixes of every candidate, then P2 and P3 on the whole skeletons that pass.
+  void evaluate(std::vector<Candidate>& window) {
+    if (window.empty()) return;
+    if (!evaluatePrefixes(window)) {
+      std::vector<Candidate*> all;
+      for (Candidate& c : window) all.push_back(&c);
+      leave(all, "time limit");
       return;
     }
-    bool cut = false;
-    if (std::size_t k = evaluatePrefixes(ops, &cut)) {
-      forbid(ops, k, "P1 infeasible at step " + std::to_string(k));
-      return;
+    std::vector<Candidate*> level;
+    for (Candidate& c : window) {
+      if ((c.infeasibleAt = shortestInfeasible(c)) > 0)
+        forbid(c, c.infeasibleAt, "P1 infeasible at step " + std::to_string(c.infeasibleAt));
+      else
+        level.push_back(&c);
     }
-    if (cut) {
-      call().verdict = "time limit";
-      return;
-    }
-    const Prefix& whole = prefixNode(ops);
-    const pathopt::Skeleton sk = skeletonOf(ops);
-    if (elapsed() >= opt_.timeLimit) {
-      call().verdict = "time limit";
-      return;
-    }
-    BoundOutcome p2 = solveLevel(ops, sk, 1, whole.id, whole.p1.get());
-    if (!p2.feasible) {
-      forbid(ops, ops.size(), "P2 infeasible");
-      return;
-    }
-    if (elapsed() >= opt_.timeLimit) {
-      call().verdict = "time limit";
-      return;
-    }
-    BoundOutcome p3 = solveLevel(ops, sk, 2, whole.id, &p2);
-    if (!p3.feasible) {
-      forbid(ops, ops.size(), "P3 infeasible");
-      return;
-    }
+    // As mbts: a P3 batch whenever a skeleton waits for P3, else a P2 batch.
+    orderBy(level, [](const Candidate& c) { return c.prefixes.back()->p1->cost; });
+    std::vector<Candidate*> p3;
+    std::size_t nextP2 = 0;
+    std::vector<BoundOutcome> outcomes;
     SearchResult& r = result_.search;
-    double symCost = 0;
-    for (auto op : ops) symCost += task_.stepCost[op];
-    const double costs[3] = {whole.p1->cost, p2.cost, p3.cost};
-    r.solutions.push_back(makeSolution(whole.id, ops, sk, symCost, costs, p3, r.records.back().time));
-    const int index = static_cast<int>(r.solutions.size());
-    forbid(ops, ops.size(), "solution " + std::to_string(index));
-    if (onSolution_) onSolution_(result_, index - 1);
+    while (!p3.empty() || nextP2 < level.size()) {
+      std::vector<Candidate*> waiting(level.begin() + static_cast<std::ptrdiff_t>(nextP2),
+                                      level.end());
+      waiting.insert(waiting.end(), p3.begin(), p3.end());
+      if (static_cast<int>(r.solutions.size()) >= opt_.solutions) {
+        leave(waiting, "search ended first");
+        return;
+      }
+      if (elapsed() >= opt_.timeLimit) {
+        leave(waiting, "time limit");
+        return;
+      }
+      if (p3.empty()) {
+        const std::size_t end =
+            std::min(level.size(), nextP2 + static_cast<std::size_t>(std::max(1, opt_.batchP2)));
+        std::vector<Candidate*> batch(level.begin() + static_cast<std::ptrdiff_t>(nextP2),
+                                      level.begin() + static_cast<std::ptrdiff_t>(end));
+        nextP2 = end;
+        solveLevel(batch, 1, outcomes);
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+          if (!outcomes[i].feasible) {
+            forbid(*batch[i], batch[i]->ops.size(), "P2 infeasible");
+            continue;
+          }
+          batch[i]->p2 = std::make_shared<BoundOutcome>(std::move(outcomes[i]));
+          p3.push_back(batch[i]);
+        }
+        orderBy(p3, [](const Candidate& c) { return c.p2->cost; });
+        continue;
+      }
+      const std::size_t n =
+          std::min(p3.size(), static_cast<std::size_t>(std::max(1, opt_.batchP3)));
+      std::vector<Candidate*> batch(p3.begin(), p3.begin() + static_cast<std::ptrdiff_t>(n));
+      p3.erase(p3.begin(), p3.begin() + static_cast<std::ptrdiff_t>(n));
+      solveLevel(batch, 2, outcomes);
+      for (std::size_t i = 0; i < n; ++i) {
+        Candidate& c = *batch[i];
+        if (!outcomes[i].feasible) {
+          forbid(c, c.ops.size(), "P3 infeasible");
+          continue;
+        }
+        const double costs[3] = {c.prefixes.back()->p1->cost, c.p2->cost, outcomes[i].cost};
+        r.solutions.push_back(makeSolution(c.prefixes.back()->id, c.ops, c.sk, c.symCost, costs,
+                                           outcomes[i], elapsed()));
+        const int index = static_cast<int>(r.solutions.size());
+        forbid(c, c.ops.size(), "solution " + std::to_string(index));
+        if (onSolution_) onSolution_(result_, index - 1);
+      }
+    }
   }
 
   void progress(bool final) {
@@ -270,6 +364,7 @@ class StreamSearch {
   const LgpTask& task_;
   external::SkeletonStream& stream_;
   SearchOptions opt_;
+  StreamOptions streamOpt_;
   StreamSolutionCallback onSolution_;
   std::vector<std::unique_ptr<BoundWorker>> workers_;
   std::map<Ops, Prefix> prefixes_;
@@ -284,8 +379,9 @@ class StreamSearch {
 StreamSearchResult solveSkeletonStream(const LgpTask& task, const BoundEvaluator& evaluator,
                                        external::SkeletonStream& stream,
                                        const SearchOptions& options,
-                                       const StreamSolutionCallback& onSolution) {
-  StreamSearch s(task, evaluator, stream, options, onSolution);
+                                       const StreamSolutionCallback& onSolution,
+                                       const StreamOptions& streamOptions) {
+  StreamSearch s(task, evaluator, stream, options, streamOptions, onSolution);
   return s.run();
 }
 

@@ -5,7 +5,8 @@
 /// pulls one skeleton at a time from a SkeletonStream over the task's symbolic part and
 /// evaluates it with the geometric bounds.
 ///
-/// Per proposed skeleton a_1..a_n:
+/// The search runs in rounds: `StreamOptions::lookahead` planner calls (1 by default), then
+/// the evaluation of their skeletons together. Per proposed skeleton a_1..a_n:
 /// - P1 on every prefix a_1..a_k, k = 1..n, in batches of `batchP1` jobs in prefix order
 ///   (evaluated in parallel, threads or processes as in mbts); P1 results are cached per
 ///   prefix, so a prefix shared by several skeletons is solved once. After a batch with an
@@ -13,8 +14,10 @@
 /// - the shortest P1-infeasible prefix is forbidden (SkeletonStream::forbidPrefix), so the
 ///   planner's next proposal avoids every skeleton that starts with it;
 /// - otherwise P2, then P3 (initialised from P2) on the whole skeleton; P3-feasible is a
-///   solution. The whole skeleton is then forbidden as a prefix: like mbts, the search never
-///   extends a skeleton that reaches the goal;
+///   solution. Within a round, as in mbts: a P3 batch (`batchP3` jobs, by P2 cost + symbolic
+///   cost) whenever a skeleton waits for P3, else a P2 batch (`batchP2` jobs, by P1 cost +
+///   symbolic cost); the planner's order breaks ties. The whole skeleton is then forbidden as a
+///   prefix: like mbts, the search never extends a skeleton that reaches the goal;
 /// - a skeleton longer than `maxDepth` is not evaluated; its first maxDepth + 1 steps are
 ///   forbidden, which keeps every later proposal within the depth limit.
 /// Anytime: runs until `solutions` solutions, the time limit, or the planner finds no more
@@ -45,21 +48,22 @@ namespace corvid::lgp {
 
 /// One call of the task planner, as recorded in summary.json's "planner_calls".
 struct PlannerCall {
-  int index = 0;               ///< 1-based, in call order
-  std::string planner;         ///< the planner's name, e.g. "external:strips", "astar(h=lmcut)"
-  std::string status;          ///< planners::planStatusName of the call's outcome
-  double seconds = 0;          ///< wall seconds of the call
-  double time = 0;             ///< wall seconds since the start of the search, at its return
-  int forbiddenPlans = 0;      ///< skeletons forbidden in this call's task (proposed before)
-  int forbiddenPrefixes = 0;   ///< prefixes forbidden in this call's task
-  std::string skeleton;        ///< the proposed skeleton, "(a x) (b y)"; empty when none
-  double symbolicCost = 0;     ///< its symbolic cost
+  int index = 0;              ///< 1-based, in call order
+  std::string planner;        ///< the planner's name, e.g. "external:strips", "astar(h=lmcut)"
+  std::string status;         ///< planners::planStatusName of the call's outcome
+  double seconds = 0;         ///< wall seconds of the call
+  double time = 0;            ///< wall seconds since the start of the search, at its return
+  int forbiddenPlans = 0;     ///< skeletons forbidden in this call's task (proposed before)
+  int forbiddenPrefixes = 0;  ///< prefixes forbidden in this call's task
+  std::string skeleton;       ///< the proposed skeleton, "(a x) (b y)"; empty when none
+  double symbolicCost = 0;    ///< its symbolic cost
   /// What the bounds made of the skeleton: "solution K", "P1 infeasible at step K",
   /// "P2 infeasible", "P3 infeasible", "longer than --max-depth", "time limit" (cut before
-  /// it was decided); empty when the call proposed nothing.
+  /// it was decided), "search ended first" (enough solutions in its round before its P3);
+  /// empty when the call proposed nothing.
   std::string verdict;
-  std::string forbidden;       ///< the prefix forbidden after the evaluation, if any
-  std::string message;         ///< the planner's message (errors, stderr tail)
+  std::string forbidden;  ///< the prefix forbidden after the evaluation, if any
+  std::string message;    ///< the planner's message (errors, stderr tail)
 };
 
 struct StreamSearchResult {
@@ -75,12 +79,21 @@ struct StreamSearchResult {
 /// Called after each solution is found (index into result.search.solutions).
 using StreamSolutionCallback = std::function<void(const StreamSearchResult&, int)>;
 
+struct StreamOptions {
+  /// Planner calls per round. With more than one, a round's skeletons are proposed without
+  /// the feedback of each other's P1 results (later rounds have it), but their P2 and P3
+  /// solves run in parallel batches ordered by bound cost.
+  int lookahead = 1;
+};
+
 /// Runs the search. Preconditions: `stream` streams plans of `task.symbolic` (constructed on
 /// it) and nothing else uses it meanwhile. Uses from `options`: timeLimit, solutions, seed,
-/// threads, processes, maxDepth, batchP1, levelTimeLimit, progress, progressInterval.
+/// threads, processes, maxDepth, batchP1, batchP2, batchP3, levelTimeLimit, progress,
+/// progressInterval.
 StreamSearchResult solveSkeletonStream(const LgpTask& task, const BoundEvaluator& evaluator,
                                        external::SkeletonStream& stream,
                                        const SearchOptions& options,
-                                       const StreamSolutionCallback& onSolution = {});
+                                       const StreamSolutionCallback& onSolution = {},
+                                       const StreamOptions& streamOptions = {});
 
 }  // namespace corvid::lgp

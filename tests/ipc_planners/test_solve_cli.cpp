@@ -57,11 +57,19 @@ class SolveCli : public ::testing::Test {
   /// `corvid solve` on a task of the grasp-and-place scene with the given planner.
   corvid::external::ProcessOutcome solve(const std::string& problem, const std::string& planner,
                                          std::vector<std::string> extra = {}) {
-    std::vector<std::string> args = {"solve", kSource + "/domains/physical.pddl",
-                                     kData + problem + "/problem.pddl", "--scene",
+    std::vector<std::string> args = {"solve",
+                                     kSource + "/domains/physical.pddl",
+                                     kData + problem + "/problem.pddl",
+                                     "--scene",
                                      kSource + "/tests/pathopt/scenes/two_arm_grasp_place.yaml",
-                                     "--planner", planner, "--solutions", "1", "--time-limit", "60",
-                                     "--out", out().string()};
+                                     "--planner",
+                                     planner,
+                                     "--solutions",
+                                     "1",
+                                     "--time-limit",
+                                     "60",
+                                     "--out",
+                                     out().string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return corvid(args);
   }
@@ -95,14 +103,17 @@ TEST_F(SolveCli, TheStripsPlannerProposesTheGraspPlaceSkeletonThatSolves) {
   EXPECT_GT(call["seconds"].get<double>(), 0);
   ASSERT_EQ(j["solutions"].size(), 1u);
   EXPECT_EQ(j["solutions"][0]["plan"], "(grasp gripperR box) (place gripperR box tray)");
-  EXPECT_EQ(slurp(out() / "solution-1/plan.txt").rfind("(grasp gripperR box)\n(place gripperR box tray)\n; cost = ", 0), 0u);
+  EXPECT_EQ(slurp(out() / "solution-1/plan.txt")
+                .rfind("(grasp gripperR box)\n(place gripperR box tray)\n; cost = ", 0),
+            0u);
   auto v = corvid({"verify", (out() / "solution-1/trajectory.json").string()});
   EXPECT_EQ(v.exitCode, 0) << slurp(dir_ / "stdout.txt");
 }
 
 TEST_F(SolveCli, CorvidAsAProcessHasEveryGraspOfTheFarBoxForbiddenThenRunsOut) {
-  const std::string planner = "external:'" + kCorvid +
-                              "' plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
+  const std::string planner =
+      "external:'" + kCorvid +
+      "' plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
   auto o = solve("far-box", planner, {"--max-depth", "1"});
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.exitCode, 11) << err();  // no plan, search incomplete

@@ -3,7 +3,6 @@
 // limit, determinism, and the planner behind the stream: built-in, corvid as an external
 // process, the npm strips planner, and scripted planners that crash or write no plan.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,10 +43,10 @@ LgpTask doorTask() {
     t.relatedFrames.push_back({arg});
     t.stepCost.push_back(0.1);
   };
-  op("take", "key", {{0, true}}, 0);     // 0
-  op("take", "stone", {{1, true}}, 1);   // 1
-  op("open", "door", {{0, false}, {2, true}}, 2);  // 2
-  op("force", "door", {{2, true}}, 2);   // 3
+  op("take", "key", {{0, true}}, 0);                // 0
+  op("take", "stone", {{1, true}}, 1);              // 1
+  op("open", "door", {{0, false}, {2, true}}, 2);   // 2
+  op("force", "door", {{2, true}}, 2);              // 3
   op("enter", "room", {{2, false}, {3, true}}, 3);  // 4
   g.goal = {{3, false}};
   t.goalText = {"(in)"};
@@ -164,8 +163,9 @@ struct StreamPlanner {
 };
 
 std::vector<StreamPlanner> streamPlanners() {
-  const std::string corvidSpec = "external:" + external::shellQuote(kCorvid) +
-                                 " plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
+  const std::string corvidSpec =
+      "external:" + external::shellQuote(kCorvid) +
+      " plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
   return {{"builtin_astar_blind", "astar(blind)", "astar(h=blind)", ""},
           {"corvid_as_process", corvidSpec, corvidSpec,
            fs::exists(kCorvid) ? "" : "corvid binary not built: " + kCorvid},
@@ -192,7 +192,9 @@ TEST_P(EveryPlanner, ForbidsInfeasiblePrefixesUntilTheKeySkeletonSolves) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StreamSearch, EveryPlanner, ::testing::ValuesIn(streamPlanners()),
-                         [](const ::testing::TestParamInfo<StreamPlanner>& i) { return i.param.name; });
+                         [](const ::testing::TestParamInfo<StreamPlanner>& i) {
+                           return i.param.name;
+                         });
 
 TEST(StreamSearch, SharedPrefixesAreSolvedOnceAndStoneSkeletonsFailAtP3) {
   LgpTask t = doorTask();
@@ -211,9 +213,9 @@ TEST(StreamSearch, SharedPrefixesAreSolvedOnceAndStoneSkeletonsFailAtP3) {
     auto [it, fresh] = ids.emplace(rec.skeleton, rec.node);
     EXPECT_EQ(it->second, rec.node) << rec.skeleton;
   }
-  EXPECT_EQ(r.search.stats.nodes, static_cast<long long>(log.calls.size() -
-                                                         r.search.stats.bounds[1] -
-                                                         r.search.stats.bounds[2]));
+  EXPECT_EQ(r.search.stats.nodes,
+            static_cast<long long>(log.calls.size() - r.search.stats.bounds[1] -
+                                   r.search.stats.bounds[2]));
 }
 
 TEST(StreamSearch, ExhaustsWhenThePlannerHasNoMoreSkeletonsWithinTheDepthLimit) {
@@ -258,6 +260,33 @@ TEST(StreamSearch, DeterministicAcrossThreadsAndProcesses) {
   }
   EXPECT_EQ(runs[0], runs[1]);
   EXPECT_EQ(runs[0], runs[2]);
+}
+
+TEST(StreamSearch, ALookaheadRoundSolvesEachPrefixOnce) {
+  LgpTask t = doorTask();
+  DoorEvaluator::Log log;
+  external::SkeletonStream stream(t.symbolic, planners::makePlanner("astar(blind)"));
+  StreamOptions so;
+  so.lookahead = 3;
+  StreamSearchResult r = solveSkeletonStream(t, DoorEvaluator(&log), stream, options(5), {}, so);
+  EXPECT_EQ(r.search.status, SearchStatus::kExhausted);
+  ASSERT_EQ(r.search.solutions.size(), 1u);
+  EXPECT_EQ(skeletonText(r.search.solutions[0].skeleton), "(take key) (open door) (enter room)");
+  for (const auto& [call, count] : log.calls) EXPECT_EQ(count, 1) << call << " solved twice";
+  // Round 1 proposes three skeletons before any P1 result: the second and third calls see no
+  // forbidden prefix, only the plans proposed before them.
+  ASSERT_GE(r.plannerCalls.size(), 4u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(r.plannerCalls[k].forbiddenPrefixes, 0) << k;
+    EXPECT_EQ(r.plannerCalls[k].forbiddenPlans, k) << k;
+  }
+  EXPECT_GT(r.plannerCalls[3].forbiddenPrefixes, 0);
+  // Every proposed skeleton gets a verdict.
+  for (const auto& c : r.plannerCalls) {
+    if (!c.skeleton.empty()) {
+      EXPECT_FALSE(c.verdict.empty()) << c.skeleton;
+    }
+  }
 }
 
 TEST(StreamSearch, SummaryRecordsThePlannerCalls) {
