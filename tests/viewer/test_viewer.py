@@ -94,20 +94,23 @@ class Viewer(unittest.TestCase):
 
     @classmethod
     def browse(cls, page, fragment, name):
-        """(returncode, DOM after load, screenshot pixels, stderr) of one headless session."""
+        """(returncode, DOM after load, screenshot pixels, stderr, console lines) of one
+        headless session."""
         if not os.path.exists(page):
             return (None, "", None, "no page")
         profile = tempfile.mkdtemp(prefix="profile-", dir=cls.dir)
         shot = os.path.join(cls.dir, name + ".png")
         out = subprocess.run([cls.chromium] + CHROMIUM_FLAGS +
                              ["--user-data-dir=" + profile, "--dump-dom", "--screenshot=" + shot,
+                              "--enable-logging=stderr", "--v=0",
                               "file://%s#%s" % (page, fragment)],
                              capture_output=True, text=True, timeout=120)
         pixels = matplotlib.image.imread(shot)[:, :, :3] if os.path.exists(shot) else None
-        return (out.returncode, out.stdout, pixels, out.stderr[-2000:])
+        console = [line for line in out.stderr.splitlines() if ":CONSOLE" in line]
+        return (out.returncode, out.stdout, pixels, out.stderr[-2000:], console)
 
     def session(self, name):
-        rc, dom, pixels, err = self.sessions[name]
+        rc, dom, pixels, err, _ = self.sessions[name]
         self.assertEqual(rc, 0, err)
         return dom, pixels
 
@@ -179,6 +182,9 @@ class Viewer(unittest.TestCase):
             self.assertEqual(current, [action])
             self.assertIn("blueBall: " + mode, dom)
             self.assertIn("stick: stable:world", dom)
+            # three.js reports misuse (a removed constant, a bad geometry) as THREE.* messages.
+            three = [line for line in self.sessions[name][4] if '"THREE.' in line]
+            self.assertEqual(three, [])
 
     def test_real_p4_screenshots(self):
         """The scene's colours are where they belong and the blue ball moved on screen."""
