@@ -1,4 +1,5 @@
-// `corvid solve`: LGP with multi-bound tree search on a physical PDDL task and a scene.
+// `corvid solve`: LGP on a physical PDDL task and a scene, with multi-bound tree search or with
+// skeletons proposed by a task planner (built-in or external) and evaluated by the bounds.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,11 @@
 #include "lgp/lgp_task.hpp"
 #include "lgp/mbts.hpp"
 #include "lgp/results.hpp"
+#ifdef CORVID_LGP_HAVE_STREAMS
+#include "lgp/stream_search.hpp"
+#include "planners/ipc/external_planner.hpp"
+#include "planners/ipc/skeleton_stream.hpp"
+#endif
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
 #ifdef CORVID_LGP_HAVE_PATHOPT
@@ -25,6 +31,30 @@ namespace {
 
 namespace fs = std::filesystem;
 
+#ifdef CORVID_LGP_HAVE_STREAMS
+/// Reports how a skeleton stream ended when the planner is the reason; returns the exit code
+/// to use when there is no solution, or -1 when the search's own status decides.
+int streamExitCode(const corvid::lgp::StreamSearchResult& r, const std::string& planner) {
+  using corvid::ExitCode;
+  using corvid::planners::PlanStatus;
+  if (r.plannerCalls.empty()) return -1;
+  const corvid::lgp::PlannerCall& last = r.plannerCalls.back();
+  if (r.plannerFailed) {
+    std::fprintf(stderr, "corvid solve: the task planner %s failed on call %d (%s): %s\n",
+                 planner.c_str(), last.index, last.status.c_str(), last.message.c_str());
+    if (r.lastStatus == PlanStatus::kOutOfMemory) return toInt(ExitCode::kOutOfMemory);
+    return toInt(planner.rfind("external:", 0) == 0 ? ExitCode::kExternalFailure
+                                                    : ExitCode::kInternalError);
+  }
+  if (r.lastStatus == PlanStatus::kUnsolvable && r.plannerCalls.size() == 1) {
+    std::fprintf(stderr, "corvid solve: the task planner %s proved the symbolic task unsolvable\n",
+                 planner.c_str());
+    return toInt(ExitCode::kUnsolvable);
+  }
+  return -1;
+}
+#endif
+
 int run(int argc, char** argv) {
   using namespace corvid;
   std::string first, second, scenePath, outDir, planner = "mbts", parallel = "processes";
@@ -32,9 +62,9 @@ int run(int argc, char** argv) {
   std::string domainsDir = std::string(CORVID_SOURCE_DIR) + "/domains";
   double timeLimit = 60, phaseDuration = 0.5;
   double levelLimit[3] = {2, 5, 20};
-  int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6;
+  int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
   long long seed = 1;
-  bool quiet = false, noCollisions = false, noGeneralise = false;
+  bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
                  "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
@@ -56,7 +86,15 @@ int run(int argc, char** argv) {
   args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (with its P2)", 0.01,
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
-  args.option("planner", &planner, "decision-tree search", {"mbts"});
+  args.option("planner", &planner,
+              "where skeletons come from: mbts (multi-bound tree search), external:NAME or "
+              "'external:CMD {domain} {problem} {plan}' (an IPC planner, see docs/external.md), "
+              "or a built-in classical planner spec such as 'astar(lmcut)' (a skeleton stream "
+              "with infeasible prefixes forbidden)");
+  args.option("lookahead", &lookahead,
+              "with a task planner: planner calls per round; the round's skeletons are "
+              "evaluated together, P2/P3 in parallel batches ordered by bound cost",
+              1, 1000);
   args.option("parallel", &parallel,
               "how bound solves run in parallel: child processes (safe with Ipopt's MUMPS, "
               "which is not thread-safe) or threads",
@@ -66,6 +104,9 @@ int run(int argc, char** argv) {
               "evaluate this skeleton at P1-P3 instead of searching, e.g. \"(grasp gripperR "
               "stick) (push stickTip redBall table) (grasp gripperL redBall)\"");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
+  args.flag("ompl-init", &omplInit,
+            "start P3 from robot motions made collision-free with OMPL RRTConnect "
+            "between the P2 keyframes (docs/pathopt.md)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
   args.flag("quiet", &quiet, "no progress on stderr");
   if (!args.parse(argc, argv)) return 0;
@@ -89,7 +130,20 @@ int run(int argc, char** argv) {
     if (scenePath.empty()) throw UsageError("--scene SCENE is required with DOMAIN PROBLEM");
     name = fs::path(problemPath).stem().string();
   }
+  if (planner != "mbts" && !skeletonText.empty())
+    throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();
+
+#ifdef CORVID_LGP_HAVE_STREAMS
+  std::unique_ptr<planners::TaskPlanner> taskPlanner;
+  if (planner != "mbts") {
+    external::registerExternalPlanners();
+    taskPlanner = planners::makePlanner(planner, static_cast<unsigned>(seed));
+  }
+#else
+  if (planner != "mbts")
+    throw UsageError("this build has no task-planner adapter (planners/ipc): only --planner mbts");
+#endif
 
   pddl::Domain domain = pddl::parseDomainFile(domainPath);
   pddl::Problem problem = pddl::parseProblemFile(problemPath, domain);
@@ -106,6 +160,8 @@ int run(int argc, char** argv) {
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;
+  po.omplInit = omplInit;
+  po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
   lgp::PathoptEvaluator evaluator(scene, lgpTask, po);
@@ -136,6 +192,8 @@ int run(int argc, char** argv) {
                    r.solutions[k].cost, lgp::skeletonText(r.solutions[k].skeleton).c_str());
   };
   lgp::SearchResult result;
+  int plannerExit = -1;
+  std::vector<lgp::PlannerCall> plannerCalls;
   if (!skeletonText.empty()) {
     auto ops = lgp::parseSkeleton(lgpTask, skeletonText);
     bool goal = false;
@@ -147,8 +205,24 @@ int run(int argc, char** argv) {
                    rec.eqViolation, rec.ineqViolation, rec.iterations, rec.seconds,
                    rec.status.c_str());
     if (!result.solutions.empty()) onSolution(result, 0);
-  } else {
+  } else if (planner == "mbts") {
     result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);
+  } else {
+#ifdef CORVID_LGP_HAVE_STREAMS
+    external::SkeletonStream stream(lgpTask.symbolic, std::move(taskPlanner));
+    auto onStreamSolution = [&](const lgp::StreamSearchResult& r, int k) {
+      info.plannerCalls = &r.plannerCalls;
+      onSolution(r.search, k);
+      info.plannerCalls = nullptr;
+    };
+    lgp::StreamSearchResult sr =
+        lgp::solveSkeletonStream(lgpTask, evaluator, stream, so, onStreamSolution,
+                                 lgp::StreamOptions{lookahead});
+    plannerExit = streamExitCode(sr, planner);
+    result = std::move(sr.search);
+    plannerCalls = std::move(sr.plannerCalls);
+    info.plannerCalls = &plannerCalls;
+#endif
   }
   lgp::writeSummary(outDir, result, info, true);
 
@@ -161,8 +235,15 @@ int run(int argc, char** argv) {
     std::printf("  solution-%d  cost %-10.4g found at %6.2fs  %s\n", k + 1, s.cost, s.time,
                 lgp::skeletonText(s.skeleton).c_str());
   }
+  if (info.plannerCalls) {
+    double seconds = 0;
+    for (const auto& c : *info.plannerCalls) seconds += c.seconds;
+    std::printf("planner %s: %zu call(s), %.2f s\n", planner.c_str(), info.plannerCalls->size(),
+                seconds);
+  }
   std::printf("results in %s\n", outDir.c_str());
   if (!result.solutions.empty()) return toInt(ExitCode::kSuccess);
+  if (plannerExit >= 0) return plannerExit;
   return toInt(result.status == lgp::SearchStatus::kTimeLimit ? ExitCode::kTimeout
                                                               : ExitCode::kNoPlanIncomplete);
 #else
@@ -175,4 +256,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-CORVID_COMMAND(solve, "find physical manipulation plans (LGP, multi-bound tree search)", run);
+CORVID_COMMAND(solve,
+               "find physical manipulation plans (LGP: multi-bound tree search or "
+               "planner-proposed skeletons)",
+               run);

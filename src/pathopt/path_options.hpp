@@ -50,7 +50,8 @@ struct PathOptions {
   /// Wall-clock limit per bound solve in seconds (P3 with its P2 initialisation counts once).
   double timeLimit = 10.0;
   /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
-  /// adaptive barrier update (fewer iterations on the physics scenes) and the stall stop
+  /// adaptive barrier update (fewer iterations on the physics scenes), the damping of
+  /// two-cycles (P3 at 40 slices per phase: 51 instead of 89 iterations) and the stall stop
   /// (15 iterations within 1e-4 violation and 1e-4 relative cost change: with the
   /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum).
   optim::SolverOptions solver = defaultSolverOptions();
@@ -58,6 +59,7 @@ struct PathOptions {
   static optim::SolverOptions defaultSolverOptions() {
     optim::SolverOptions s;
     s.adaptiveMu = true;
+    s.cycleDamping = true;
     s.stallIterations = 15;
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;
@@ -73,8 +75,17 @@ struct PathOptions {
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
-  /// Seed for randomised parts. The solves are deterministic today (no random restarts), so
-  /// the value does not change results; it is kept so callers can record it.
+  /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
+  /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
+  /// P3 then starts from the shortcut and resampled paths instead of straight lines.
+  bool omplInit = false;
+  /// Seconds of RRTConnect per segment (a bound spends at most half its timeLimit on it).
+  double omplTimeLimit = 1.0;
+  /// Joint-space distance between collision checks along a planned motion (rad).
+  double omplResolution = 0.02;
+  /// Seed for randomised parts: the OMPL initialisation (deterministic for a fixed seed as
+  /// long as RRTConnect finishes within omplTimeLimit). The solves themselves are
+  /// deterministic.
   unsigned seed = 0;
 
   /// Empty when valid, else what is wrong.

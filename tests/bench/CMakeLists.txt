@@ -5,7 +5,8 @@ if(NOT CORVID_DEBIAN_PYTHON)
   message(WARNING "tests/bench: /usr/bin/python3 not found; harness tests skipped")
   return()
 endif()
-foreach(t ExitCodeTable SuiteFile Parsers Scores Runs.test_parallel_runs_limits_and_statuses
+foreach(t ExitCodeTable SuiteFile Parsers Scores ProgressEstimate
+          Runs.test_parallel_runs_limits_and_statuses
           Runs.test_one_job_at_a_time Runs.test_resume_after_interrupt
           Runs.test_resume_after_sigkill_kills_leftover_runs Runs.test_ompl_log
           Runs.test_slurm_array Runs.test_plots Runs.test_report_links_the_plots_and_views)
@@ -22,6 +23,16 @@ if(TARGET corvid)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/cli-results)
   set_tests_properties(bench.cli PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "^0 default\\.gripper\\.prob01\\.s0 pending")
+endif()
+
+# `corvid bench` on a real LGP solution: RSS'18 p4 along a fixed skeleton (a few seconds)
+# next to a classical task, through the C++ entry point.
+if(TARGET corvid AND EXISTS ${CORVID_SOURCE_DIR}/problems/rss18/p4/problem.pddl)
+  add_test(NAME bench.real_lgp
+           COMMAND ${CMAKE_COMMAND} -E env CORVID=$<TARGET_FILE:corvid>
+                   CORVID_SHARED_DIR=${CORVID_SHARED_DIR}
+                   ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_real_lgp.py)
+  set_tests_properties(bench.real_lgp PROPERTIES TIMEOUT 300)
 endif()
 
 # A suite as a Slurm job array on a private single-node cluster (skipped, exit 77, when the

@@ -197,12 +197,14 @@ class Parsers(unittest.TestCase):
                     {"time": 2.5, "cost": 4.0, "skeleton": [{"action": "grasp",
                                                              "args": ["g", "b"]}],
                      "boundCosts": [1.0, 3.0, 4.0]}],
-                    "status": "time-limit",
+                    "status": "time-limit", "finished": True,
+                    "stats": {"nodes": 7, "expanded": 3, "generalisedPruned": 1,
+                              "elapsed": 3.5},
                     "evaluations": [
                         {"level": 1, "skeleton": "(grasp g a) (throw g a)", "feasible": True,
-                         "seconds": 0.1},
+                         "seconds": 0.1, "status": "converged"},
                         {"level": 1, "skeleton": "(grasp g a)", "feasible": False,
-                         "seconds": 0.3},
+                         "seconds": 0.3, "status": "time-limit: User_Requested_Stop"},
                         {"level": 2, "skeleton": "(grasp  g a) (throw g a)", "feasible": True,
                          "cost": 8.0, "seconds": 0.5},
                         {"level": 3, "skeleton": "(grasp g a) (throw g a)", "feasible": True,
@@ -214,9 +216,12 @@ class Parsers(unittest.TestCase):
             self.assertEqual(s["best_cost"], 4.0)
             self.assertEqual([x["p2_cost"] for x in s["solutions"]], [8.0, 3.0])
             self.assertEqual(s["bounds"]["P1"], {"count": 2, "feasible": 1, "seconds": 0.4,
-                                                 "mean_seconds": 0.2})
+                                                 "mean_seconds": 0.2, "limited": 1})
             self.assertEqual(s["bound_times"][0], {"level": "P1", "depth": 1, "feasible": False,
-                                                   "count": 1, "seconds": 0.3})
+                                                   "count": 1, "seconds": 0.3, "limited": 1})
+            self.assertEqual(s["bound_times"][1]["limited"], 0)
+            self.assertEqual(s["search"], {"nodes": 7, "expanded": 3, "generalised_pruned": 1,
+                                           "elapsed": 3.5})
         finally:
             shutil.rmtree(d)
 
@@ -273,6 +278,25 @@ class Scores(unittest.TestCase):
         html = report.html_report(rs, {"name": "s", "time_limit": 4.0, "memory_limit": 100,
                                        "seeds": [1]})
         self.assertIn("<td>0.83</td>", html)
+
+
+class ProgressEstimate(unittest.TestCase):
+    def test_time_left_per_planner(self):
+        from corvid_bench.progress import Progress
+        import io
+        p = Progress(6, 2, 2, 60.0, io.StringIO(), pending=["fast", "fast", "slow", "slow"])
+        p.known("fast", 0.1)   # finished by an earlier, interrupted invocation
+        p.known("fast", 0.3)
+        # 2 fast runs at their mean 0.2 s, 2 slow runs at the limit (none finished), 2 jobs.
+        self.assertAlmostEqual(p.eta_seconds(0), (2 * 0.2 + 2 * 60.0) / 2)
+        p.started("f1", "fast")
+        p.finished({"run_id": "f1", "planner": "fast", "wall_time": 0.5, "status": "success"})
+        p.started("s1", "slow")
+        p.running["s1"] = ("slow", time.monotonic() - 20.0)  # it has run for 20 s
+        self.assertAlmostEqual(p.eta_seconds(1), (0.3 + 60.0 + 40.0) / 2, places=1)
+        p.finished({"run_id": "s1", "planner": "slow", "wall_time": 50.0, "status": "timeout"})
+        self.assertAlmostEqual(p.eta_seconds(0), (0.3 + 50.0) / 2)
+        self.assertIn("4/6 done", p.line(0))
 
 
 class Runs(Workspace):
