@@ -66,7 +66,7 @@ struct PathOptions {
     return s;
   }
   /// Add the curvature of every nonlinear constraint (equalities, and inequalities with a
-  /// non-negligible multiplier) to the Gauss-Newton Hessian of the costs, by central
+  /// non-negligible multiplier) to the Gauss-Newton Hessian of the costs, by forward
   /// differences of J^T lambda over the term's columns: Ipopt then takes Newton steps on
   /// the Lagrangian. Without it distances contribute only their analytic convex part and
   /// Ipopt, missing lambda * (second derivatives of the kinematics), tends to cycle next to
