@@ -51,6 +51,26 @@ def _steps(points, horizon):
     return xs, ys
 
 
+def _improvements(solutions):
+    """(time, P3 cost, P2 bound) of each solution that improved on the best so far."""
+    out, best = [], None
+    for sol in sorted(solutions, key=lambda x: x["time"]):
+        if best is None or sol["cost"] < best:
+            best = sol["cost"]
+            out.append((sol["time"], sol["cost"], sol.get("p2_cost")))
+    return out
+
+
+def _post_steps(points, horizon):
+    """(xs, ys) of a step function holding each value until the next point (values may
+    rise: the P2 bound of the current best solution need not fall)."""
+    xs, ys = [], []
+    for k, (t, v) in enumerate(points):
+        xs += [t, points[k + 1][0] if k + 1 < len(points) else horizon]
+        ys += [v, v]
+    return xs, ys
+
+
 SEED_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 
 
@@ -67,7 +87,8 @@ def _time_axis(ax, times, horizon):
 
 def cost_over_time(records, folder):
     """Fig. 4: one panel per problem; per run the best P3 cost so far (solid) and the P2
-    bound of that solution's skeleton (dotted), colour by planner, marker by seed. With LGP
+    bound of that best solution (dotted), colour by planner, marker by seed (filled where
+    the best improved, hollow for the other solutions found). With LGP
     results the panels are the LGP problems (those without a solution say so); classical
     runs alone give a panel per problem with one step per run."""
     lgp = any(r.get("kind") == "lgp" or r.get("lgp") for r in records)
@@ -81,7 +102,8 @@ def cost_over_time(records, folder):
     if not problems:
         return []
     # Classical runs have one solution each: a few panels show the idea, dozens would not.
-    title = "Best solution cost over time (solid: full path P3, dotted: P2 bound of it)"
+    title = ("Best solution cost over time\n(solid: full path cost P3; dotted: P2 bound of "
+             "that solution; hollow markers: other solutions found)")
     if not lgp:
         title = "Solution cost and time per run"
         if len(problems) > MAX_CLASSICAL_PANELS:
@@ -105,19 +127,26 @@ def cost_over_time(records, folder):
                 continue
             if sols:
                 p3 = [(s["time"], s["cost"]) for s in sols]
-                p2 = [(s["time"], s["p2_cost"]) for s in sols if s.get("p2_cost") is not None]
             else:
-                p3, p2 = [(r["solve_time"] or r["wall_time"], r["cost"])], []
+                p3 = [(r["solve_time"] or r["wall_time"], r["cost"])]
             times += [t for t, _ in p3]
             colour, marker = colours[r["planner"]], markers[r["seed"]]
             xs, ys = _steps(p3, horizon)
             n = len(sols) if sols else 1
+            best = _improvements(sols) if sols else [(p3[0][0], p3[0][1], None)]
+            # A filled marker where the best cost improved (every second point of the steps),
+            # a hollow one for every other solution found (worse than the best so far).
             ax.plot(xs, ys, "-", color=colour, lw=1.4, marker=marker, ms=5,
                     markevery=list(range(0, max(1, len(xs) - 1), 2)),
                     label="%s s%d: %d solution%s, best %.4g" % (
                         r["planner"], r["seed"], n, "" if n == 1 else "s", min(c for _, c in p3)))
+            others = [(t, c) for t, c in p3 if (t, c) not in {(b[0], b[1]) for b in best}]
+            if others:
+                ax.plot([t for t, _ in others], [c for _, c in others], linestyle="none",
+                        marker=marker, ms=4, mfc="none", color=colour, alpha=0.6)
+            p2 = [(t, b) for t, _, b in best if b is not None]
             if p2:
-                xs, ys = _steps(p2, horizon)
+                xs, ys = _post_steps(p2, horizon)
                 ax.plot(xs, ys, ":", color=colour, lw=1.2)
         _time_axis(ax, times, horizon)
         if unsolved:
