@@ -227,6 +227,9 @@ class Viewer(unittest.TestCase):
                            dom)
         self.assertEqual(items, [("", "solution 1", " cost 4.500"),
                                  (' class="current"', "solution 2", " cost 3.250")])
+        # The cheaper solution (3.25 < 4.5) carries the badge.
+        self.assertEqual(re.findall(r'<b>([^<]*)</b><span class="cost">[^<]*</span> '
+                                    r'<span class="best">best</span>', dom), ["solution 2"])
 
     def test_bad_input_names_the_file(self):
         bad = os.path.join(self.dir, "bad.json")

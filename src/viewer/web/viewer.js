@@ -401,6 +401,8 @@ function main() {
   const items = [];
   if (solutions.length > 1) {
     list.hidden = false;
+    const costs = solutions.map((s) => (typeof s.cost === 'number' ? s.cost : Infinity));
+    const best = costs.indexOf(Math.min(...costs));
     solutions.forEach((s, k) => {
       const li = document.createElement('li');
       const cost = typeof s.cost === 'number' ? s.cost.toFixed(3) : '?';
@@ -408,6 +410,7 @@ function main() {
       li.querySelector('b').textContent = s.label || `solution ${k + 1}`;
       li.querySelector('.cost').textContent = ' cost ' + cost;
       li.querySelector('.skel').textContent = s.skeleton || '';
+      if (k === best) li.querySelector('.cost').insertAdjacentHTML('afterend', ' <span class="best">best</span>');
       li.addEventListener('click', () => { location.hash = 's=' + k; });
       list.appendChild(li);
       items.push(li);
