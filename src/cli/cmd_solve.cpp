@@ -130,6 +130,9 @@ int run(int argc, char** argv) {
     if (scenePath.empty()) throw UsageError("--scene SCENE is required with DOMAIN PROBLEM");
     name = fs::path(problemPath).stem().string();
   }
+  if (planner == "mbts" && args.given("lookahead"))
+    throw UsageError("--lookahead applies to skeletons from a task planner (--planner "
+                     "external:... or a classical planner spec), not to mbts");
   if (planner != "mbts" && !skeletonText.empty())
     throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();

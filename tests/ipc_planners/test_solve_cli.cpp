@@ -175,6 +175,11 @@ TEST_F(SolveCli, BadPlannerSpecsAreUsageErrors) {
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.exitCode, 2) << err();
   EXPECT_NE(err().find("do not combine it with --planner"), std::string::npos) << err();
+  o = solve("box-on-tray", "mbts", {"--lookahead", "4"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("--lookahead applies to skeletons from a task planner"), std::string::npos)
+      << err();
 }
 
 }  // namespace
