@@ -1,7 +1,9 @@
 #include "pathopt/bound.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "pathopt/ompl_init.hpp"
@@ -56,6 +58,7 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
   r.level = pp.level();
   optim::SolverOptions so = o.solver;
   so.timeLimit = timeLimit;
+  if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
   const optim::SolverResult sr = optim::solve(pp.problem(), x0, so);
   r.status = fromSolver(sr.status);
   r.message = sr.message;
@@ -109,8 +112,31 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   }
   BoundResult r = solveBuilt(pp, x0, options, timeLimit);
   r.message += init;
-  const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double left = timeLimit > 0 ? timeLimit - used : 0;
+  auto used = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (!r.feasible && level != BoundLevel::kPath && options.restarts > 0) {
+    const std::vector<int> robot = pp.robotVariables();
+    std::mt19937 rng(options.seed * 7919u + static_cast<unsigned>(level));
+    std::normal_distribution<double> noise(0.0, options.restartNoise);
+    int total = r.iterations;
+    for (int a = 1; a <= options.restarts; ++a) {
+      if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
+      Eigen::VectorXd xs = x0;
+      for (int v : robot) xs[v] += noise(rng);
+      BoundResult ra = solveBuilt(pp, xs, options, timeLimit > 0 ? timeLimit - used() : 0);
+      total += ra.iterations;
+      const bool better = ra.feasible || ra.equalityViolation + ra.inequalityViolation <
+                                             r.equalityViolation + r.inequalityViolation;
+      if (better) {
+        r = std::move(ra);
+        r.message += " (restart " + std::to_string(a) + ")";
+      }
+      r.iterations = total;
+      if (r.feasible) return r;
+    }
+  }
+  const double left = timeLimit > 0 ? timeLimit - used() : 0;
   if (r.feasible || !options.curvatureFallback || (timeLimit > 0 && left < 0.05 * timeLimit))
     return r;
   PathOptions other = options;

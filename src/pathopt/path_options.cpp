@@ -19,6 +19,9 @@ std::string PathOptions::validate() const {
     out << "collisionCandidateDistance must be at least collisionMargin. ";
   if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
+  if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";
+  if (restarts < 0) out << "restarts must be >= 0. ";
+  if (!(restartNoise >= 0)) out << "restartNoise must be >= 0. ";
   if (!(omplTimeLimit > 0)) out << "omplTimeLimit must be positive. ";
   if (!(omplResolution > 0)) out << "omplResolution must be positive. ";
   const std::string s = solver.validate();

@@ -72,6 +72,16 @@ struct PathOptions {
   /// Ipopt, missing lambda * (second derivatives of the kinematics), tends to cycle next to
   /// a feasible point (measured in docs/pathopt.md).
   bool numericCurvature = true;
+  /// P1 and P2: when a solve ends infeasible, solve again from up to this many perturbed
+  /// starts (robot joints moved by N(0, restartNoise^2) rad, clipped to their limits; one
+  /// generator seeded from `seed`), time permitting. Local solvers stop at infeasible
+  /// stationary points of the violation; another start often leaves them (the original
+  /// added noise to every start).
+  int restarts = 2;
+  /// Iteration cap of each P1 solve (a 2-slice program: feasible ones converge in 5-30
+  /// iterations on the RSS'18 puzzles, and the search runs hundreds of them).
+  int poseMaxIterations = 100;
+  double restartNoise = 0.5;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;

@@ -455,6 +455,13 @@ double PathProblem::constantViolation() const { return impl_->constantViolation;
 int PathProblem::sliceVariable(int t) const { return impl_->layout.varOffset.at(t); }
 int PathProblem::sliceSize(int t) const { return impl_->ctx->numQ(t); }
 
+std::vector<int> PathProblem::robotVariables() const {
+  std::vector<int> out;
+  for (int t = 0; t < impl_->layout.numSlices; ++t)
+    for (int i : impl_->model.robotQ) out.push_back(impl_->layout.varOffset[t] + i);
+  return out;
+}
+
 std::vector<SliceState> PathProblem::sliceStates(const Eigen::VectorXd& x) const {
   const Impl& I = *impl_;
   std::vector<SliceState> out;

@@ -55,6 +55,8 @@ class PathProblem {
   /// Index of the first variable of slice t, and the number of q entries of that slice.
   int sliceVariable(int t) const;
   int sliceSize(int t) const;
+  /// Indices of the robot joint variables of every slice.
+  std::vector<int> robotVariables() const;
 
  private:
   struct Impl;
