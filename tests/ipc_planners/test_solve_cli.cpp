@@ -4,15 +4,13 @@
 // and messages of planners that crash, write no plan or prove the task unsolvable.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
-#include "planners/ipc/process_runner.hpp"
+#include "cli_helpers.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -20,38 +18,20 @@ using nlohmann::json;
 namespace {
 
 const std::string kSource = CORVID_SOURCE_DIR;
-const std::string kCorvid = std::string(CORVID_BINARY_DIR) + "/bin/corvid";
 const std::string kData = kSource + "/tests/ipc_planners/data/";
 const std::string kFake = kSource + "/scripts/fake-planners/fake-planner.sh";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using corvid::testing::slurp;
 
 class SolveCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(kCorvid)) GTEST_SKIP() << "corvid binary not built";
-    dir_ = fs::temp_directory_path() /
-           ("corvid-solve-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    if (!fs::exists(corvid::testing::corvidBinary())) GTEST_SKIP() << "corvid binary not built";
+    tmp_ = std::make_unique<corvid::testing::TestDir>("corvid-solve-cli");
+    dir_ = tmp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  /// `corvid ARGS...` in the test folder; stdout and stderr land in files there.
   corvid::external::ProcessOutcome corvid(const std::vector<std::string>& args) {
-    corvid::external::ProcessSpec s;
-    s.argv = {kCorvid};
-    s.argv.insert(s.argv.end(), args.begin(), args.end());
-    s.workDir = dir_.string();
-    s.stderrFile = (dir_ / "stderr.txt").string();
-    s.stdoutFile = (dir_ / "stdout.txt").string();
-    s.timeSeconds = 120;
-    return corvid::external::runProcess(s);
+    return corvid::testing::runCorvid(args, dir_, 120);
   }
 
   /// `corvid solve` on a task of the grasp-and-place scene with the given planner.
@@ -81,6 +61,7 @@ class SolveCli : public ::testing::Test {
     return "external:sh '" + kFake + "' " + mode + " {plan} '" + (dir_ / "pids").string() + "'";
   }
 
+  std::unique_ptr<corvid::testing::TestDir> tmp_;
   fs::path dir_;
 };
 
@@ -112,7 +93,7 @@ TEST_F(SolveCli, TheStripsPlannerProposesTheGraspPlaceSkeletonThatSolves) {
 
 TEST_F(SolveCli, CorvidAsAProcessHasEveryGraspOfTheFarBoxForbiddenThenRunsOut) {
   const std::string planner =
-      "external:'" + kCorvid +
+      "external:'" + corvid::testing::corvidBinary() +
       "' plan {domain} {problem} --plan-file {plan} --planner 'astar(blind)'";
   auto o = solve("far-box", planner, {"--max-depth", "1"});
   ASSERT_TRUE(o.exited);

@@ -3,7 +3,6 @@
 // limit, determinism, and the planner behind the stream: built-in, corvid as an external
 // process, the npm strips planner, and scripted planners that crash or write no plan.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "planners/ipc/external_planner.hpp"
 #include "planners/ipc/process_runner.hpp"
 #include "planners/ipc/skeleton_stream.hpp"
+#include "tests/ipc_planners/cli_helpers.hpp"
 
 namespace corvid::lgp {
 namespace {
@@ -106,7 +106,7 @@ SearchOptions options(int solutions) {
   return o;
 }
 
-const std::string kCorvid = std::string(CORVID_BINARY_DIR) + "/bin/corvid";
+const std::string& kCorvid = corvid::testing::corvidBinary();
 const std::string kFake = std::string(CORVID_SOURCE_DIR) + "/scripts/fake-planners/fake-planner.sh";
 
 bool stripsInstalled() {
@@ -321,14 +321,8 @@ StreamSearchResult solveWithFake(const std::string& mode, const fs::path& dir) {
 
 class StreamSearchFailures : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("corvid-stream-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  corvid::testing::TestDir tmp_{"corvid-stream"};
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(StreamSearchFailures, ACrashingPlannerEndsTheSearchWithItsMessage) {
