@@ -1,6 +1,9 @@
 // Puzzles end to end on the real path optimisation: each hand-written skeleton is feasible at
-// P3 and its trajectory passes verify; the search finds a verified solution within the CI
-// budget. These solves take seconds to minutes, so they run when CORVID_PUZZLE_TESTS=1.
+// P3 and its trajectory passes verify; the search finds a verified solution. The puzzles that
+// solve in seconds (RSS'18 p4 and relay-throw) always run; the others take minutes or do not
+// solve yet (docs/lgp.md) and run when CORVID_PUZZLE_TESTS=1. Solves get generous time
+// limits so that the outcome does not depend on the machine's load: the bound solves and
+// the search are deterministic until a limit cuts them.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -34,9 +37,16 @@ Loaded load(const std::string& dir) {
   return l;
 }
 
-bool enabled() {
+bool enabled(const std::string& dir) {
+  if (dir == "rss18/p4" || dir == "puzzles/relay-throw") return true;
   const char* v = std::getenv("CORVID_PUZZLE_TESTS");
   return v && std::string(v) == "1";
+}
+
+pathopt::PathOptions generousLimits() {
+  pathopt::PathOptions o;
+  o.timeLimit = 300;
+  return o;
 }
 
 void expectVerified(const Trajectory& t, const std::string& what) {
@@ -47,11 +57,11 @@ void expectVerified(const Trajectory& t, const std::string& what) {
 class Puzzle : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
-  if (!enabled()) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   const auto& ps = testing::puzzleSkeletons()[GetParam()];
+  if (!enabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   Loaded l = load(ps.dir);
-  PathoptEvaluator ev(l.scene, l.task, pathopt::PathOptions{});
-  SearchResult r = evaluateSkeleton(l.task, ev, parseSkeleton(l.task, ps.skeleton), 1, 60);
+  PathoptEvaluator ev(l.scene, l.task, generousLimits());
+  SearchResult r = evaluateSkeleton(l.task, ev, parseSkeleton(l.task, ps.skeleton), 1, 600);
   for (const auto& rec : r.records)
     std::printf("%s P%d %s cost %.4g %.2fs %s\n", ps.dir.c_str(), rec.level,
                 rec.feasible ? "feasible" : "infeasible", rec.cost, rec.seconds, rec.status.c_str());
@@ -61,12 +71,12 @@ TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
 }
 
 TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
-  if (!enabled()) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   const auto& ps = testing::puzzleSkeletons()[GetParam()];
+  if (!enabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   Loaded l = load(ps.dir);
-  PathoptEvaluator ev(l.scene, l.task, pathopt::PathOptions{});
+  PathoptEvaluator ev(l.scene, l.task, generousLimits());
   SearchOptions o;
-  o.timeLimit = 25;
+  o.timeLimit = 600;
   o.solutions = 1;
   o.processes = true;
   SearchResult r = solveMbts(l.task, ev, o);

@@ -28,7 +28,17 @@ std::vector<Case> cases() {
   throwSpec.target = true;
   SceneSpec tray;
   tray.tray = true;
+  SceneSpec slideGoal;
+  slideGoal.secondBall = true;
+  slideGoal.goalBlock = true;
+  SceneSpec flyTarget;
+  flyTarget.secondBall = true;
+  flyTarget.target = true;
   return {
+      // A hit followed by another step: P2 holds the exchange on the keyframes as well
+      // (slide: constant velocity, flight: a ballistic arc between them).
+      {"hitSlideLand", slideGoal, {{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"), land("ball2", "goal")}}},
+      {"hitFlyLand", flyTarget, {{grasp("gripper", "ball"), hit("ball", "ball2"), land("ball2", "target")}}},
       {"graspPlace", tray, {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}},
       {"throwLand", throwSpec, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}},
       {"hitFlying", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hit("ball", "ball2")}}},
@@ -73,7 +83,7 @@ TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Skeletons, EveryFeature, ::testing::Range(0, 5));
+INSTANTIATE_TEST_SUITE_P(Skeletons, EveryFeature, ::testing::Range(0, static_cast<int>(cases().size())));
 
 TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
   std::set<std::string> groups;

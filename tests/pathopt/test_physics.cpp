@@ -100,6 +100,34 @@ TEST(Physics, HitBallSlidesPlanarWithConstantVelocity) {
   }
 }
 
+TEST(Physics, SequenceBoundChecksTheImpulseDirectionFromKeyframes) {
+  SceneSpec spec;
+  spec.secondBall = true;
+  spec.goalBlock = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
+                     land("ball2", "goal")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kSequence, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  bool hasImpulse = false;
+  for (const auto& [group, totals] : r.terms) hasImpulse |= group == "impulse";
+  EXPECT_TRUE(hasImpulse) << "P2 must hold the impulse exchange of the hit";
+  // P2 slices: 2j before and 2j + 1 after step j's switch. The struck ball slides from its
+  // keyframe at the hit (slice 3) to the one before it arrives (slice 4) away from the
+  // striker, along the contact normal at the hit, in the table's plane.
+  const int a = scene.index("ball"), b = scene.index("ball2");
+  const Eigen::Vector3d move = pos(r, 4, b) - pos(r, 3, b);
+  ASSERT_GT(move.norm(), 1e-3) << "the struck ball must move";
+  const auto d = collision::shapeDistance(scene.frame(a).shape, r.slices[3].poses[a],
+                                          scene.frame(b).shape, r.slices[3].poses[b]);
+  EXPECT_NEAR(d.distance, 0.0, 1e-4);
+  Eigen::Vector3d n = d.normal;
+  n.z() = 0;
+  EXPECT_LT(move.normalized().cross(n.normalized()).norm(), 1e-3)
+      << "move " << move.transpose() << " normal " << d.normal.transpose();
+  EXPECT_LT(move.dot(n), 0.0);
+}
+
 TEST(Physics, GraspAndPlaceIsFeasibleAndRestsOnTheTray) {
   SceneSpec spec;
   spec.tray = true;
