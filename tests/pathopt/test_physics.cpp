@@ -74,16 +74,23 @@ TEST(Physics, FlyingBallHitsRestingBallAlongTheNormal) {
   EXPECT_EQ(r.slices[s].modes[b], "free");
 }
 
-TEST(Physics, HitBallSlidesPlanarWithConstantVelocity) {
-  SceneSpec spec;
-  spec.secondBall = true;
-  spec.goalBlock = true;
-  const Scene scene = armScene(spec);
-  // The held ball strikes (the robot absorbs the reaction, the impulse lies in the plane);
-  // the struck ball must slide over to the goal block within one phase.
-  const Skeleton sk{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
+/// The held ball strikes (the robot absorbs the reaction, the impulse lies in the plane);
+/// the struck ball must slide over to the goal block within one phase.
+struct HitSlideToGoal {
+  Scene scene = armScene([] {
+    SceneSpec spec;
+    spec.secondBall = true;
+    spec.goalBlock = true;
+    return spec;
+  }());
+  Skeleton skeleton{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
                      land("ball2", "goal")}};
-  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, testOptions());
+};
+
+TEST(Physics, HitBallSlidesPlanarWithConstantVelocity) {
+  const HitSlideToGoal c;
+  const Scene& scene = c.scene;
+  const BoundResult r = solveBound(scene, c.skeleton, BoundLevel::kPath, testOptions());
   ASSERT_TRUE(r.feasible) << r.briefReport();
   const int b = scene.index("ball2");
   const int s = r.switchSlices[1];
@@ -101,13 +108,9 @@ TEST(Physics, HitBallSlidesPlanarWithConstantVelocity) {
 }
 
 TEST(Physics, SequenceBoundChecksTheImpulseDirectionFromKeyframes) {
-  SceneSpec spec;
-  spec.secondBall = true;
-  spec.goalBlock = true;
-  const Scene scene = armScene(spec);
-  const Skeleton sk{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
-                     land("ball2", "goal")}};
-  const BoundResult r = solveBound(scene, sk, BoundLevel::kSequence, testOptions());
+  const HitSlideToGoal c;
+  const Scene& scene = c.scene;
+  const BoundResult r = solveBound(scene, c.skeleton, BoundLevel::kSequence, testOptions());
   ASSERT_TRUE(r.feasible) << r.briefReport();
   bool hasImpulse = false;
   for (const auto& [group, totals] : r.terms) hasImpulse |= group == "impulse";
