@@ -203,6 +203,8 @@ SegmentPlan planJointPath(const JointPathQuery& query, std::vector<Eigen::Vector
   simplifier.reduceVertices(*geometric);
   simplifier.shortcutPath(*geometric);
   simplifier.collapseCloseVertices(*geometric);
+  // Smoothed corners: a polyline with sharp turns costs P3 many iterations of accelerations.
+  simplifier.smoothBSpline(*geometric, 3);
   if (!geometric->check()) return SegmentPlan::kFailed;
   path.clear();
   for (const ob::State* s : geometric->getStates()) path.push_back(toEigen(s, n));
