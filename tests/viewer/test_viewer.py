@@ -129,20 +129,25 @@ class Viewer(unittest.TestCase):
         self.assertIn('"name":"ball"', html)
         self.assertEqual(html.count("</script>"), 2)  # the data and the bundle, nothing else
 
+    def check_page(self, name, time, action, mode_line):
+        """The page opened at `time` loaded, highlights `action` and lists `mode_line`."""
+        dom, _ = self.session(name)
+        attrs = self.body(dom)
+        self.assertNotIn("error", attrs, attrs.get("error"))
+        self.assertEqual(attrs.get("ready"), "1")
+        self.assertEqual(attrs.get("time"), time)
+        current = re.findall(r'<div class="step current"[^>]*>([^<]*)</div>', dom)
+        self.assertEqual(current, [action])
+        self.assertIn(mode_line, dom)
+        return dom
+
     def test_loads_and_highlights_the_current_action(self):
         # An action's block ends at its switch: at t = 0.1 the gripper moves down to the ball
         # (grasp at slice 4 of 23), at t = 0.9 the ball flies to the bucket (sit at 23).
         for name, time, action, mode in (("early", "0.1000", "(grasp gripper ball)",
                                           "stable:table"),
                                          ("late", "0.9000", "(sit ball bucket)", "free")):
-            dom, _ = self.session(name)
-            attrs = self.body(dom)
-            self.assertNotIn("error", attrs, attrs.get("error"))
-            self.assertEqual(attrs.get("ready"), "1")
-            self.assertEqual(attrs.get("time"), time)
-            current = re.findall(r'<div class="step current"[^>]*>([^<]*)</div>', dom)
-            self.assertEqual(current, [action])
-            self.assertIn("ball: " + mode, dom)
+            self.check_page(name, time, action, "ball: " + mode)
 
     def test_screenshots_differ_where_the_ball_moved(self):
         _, early = self.session("early")
@@ -173,14 +178,7 @@ class Viewer(unittest.TestCase):
         for name, time, action, mode in (("p4-early", "0.2000", "(grasp gripperL blueBall)",
                                           "stable:world"),
                                          ("p4-late", "0.8000", "(sit blueBall bucket)", "free")):
-            dom, _ = self.session(name)
-            attrs = self.body(dom)
-            self.assertNotIn("error", attrs, attrs.get("error"))
-            self.assertEqual(attrs.get("ready"), "1")
-            self.assertEqual(attrs.get("time"), time)
-            current = re.findall(r'<div class="step current"[^>]*>([^<]*)</div>', dom)
-            self.assertEqual(current, [action])
-            self.assertIn("blueBall: " + mode, dom)
+            dom = self.check_page(name, time, action, "blueBall: " + mode)
             self.assertIn("stick: stable:world", dom)
             # three.js reports misuse (a removed constant, a bad geometry) as THREE.* messages.
             three = [line for line in self.sessions[name][4] if '"THREE.' in line]
