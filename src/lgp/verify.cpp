@@ -145,9 +145,14 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
         if (k < e.frames.size()) eventSlices[e.frames[k]].insert(s.slice);
       }
       if (e.predicate == pathopt::Predicate::kImpulse && e.frames.size() == 2) {
+        // The exchange is the velocity change into the impulse slice, (p_s - p_{s-1}) -
+        // (p_{s-1} - p_{s-2}), as the path optimiser models it: the central second
+        // difference at s - 1 is the exchange, not free flight.
         impulses.push_back({e.frames[0], e.frames[1], s.slice});
-        eventSlices[e.frames[0]].insert(s.slice);
-        eventSlices[e.frames[1]].insert(s.slice);
+        for (int d : {-1, 0}) {
+          eventSlices[e.frames[0]].insert(s.slice + d);
+          eventSlices[e.frames[1]].insert(s.slice + d);
+        }
       }
       if ((e.predicate == pathopt::Predicate::kTouch || e.predicate == pathopt::Predicate::kImpulse ||
            e.predicate == pathopt::Predicate::kPush || e.predicate == pathopt::Predicate::kInside) &&
@@ -235,14 +240,27 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   for (const auto& im : impulses) {
     auto ia = byName.find(im.a), ib = byName.find(im.b);
     int s = im.slice;
-    if (ia == byName.end() || ib == byName.end() || s < 1 || s + 1 >= t.slices) continue;
+    if (ia == byName.end() || ib == byName.end() || s < 2 || s >= t.slices) continue;
     auto dv = [&](const TrajectoryFrame& f) -> Vector3d {
-      return ((pos(f.poses[s + 1]) - pos(f.poses[s])) - (pos(f.poses[s]) - pos(f.poses[s - 1]))) / dt;
+      return ((pos(f.poses[s]) - pos(f.poses[s - 1])) - (pos(f.poses[s - 1]) - pos(f.poses[s - 2]))) / dt;
     };
-    Vector3d balance = ia->second->mass * dv(*ia->second) + ib->second->mass * dv(*ib->second);
+    // A striker held or resting before the hit is moved kinematically (the robot absorbs
+    // the reaction): only a flying or sliding one exchanges momentum (seed eq. 3).
+    const auto& modesA = ia->second->modes;
+    if (modesA.empty() || (modesA[s - 1] != "free" && modeParent(modesA[s - 1], "slide:").empty()))
+      continue;
+    // Masses of rigid bodies: a frame plus the parts fixed to it (stable on it throughout).
+    auto bodyMass = [&](const TrajectoryFrame& f) {
+      double m = f.mass;
+      for (const auto& g : t.frames)
+        if (!g.modes.empty() && g.modes[s - 1] == "stable:" + f.name && g.modes[s] == g.modes[s - 1])
+          m += g.mass;
+      return m;
+    };
+    Vector3d balance = bodyMass(*ia->second) * dv(*ia->second) + bodyMass(*ib->second) * dv(*ib->second);
     // When the struck object slides after the hit, momentum is balanced in the plane only.
     const auto& modesB = ib->second->modes;
-    std::string support = modesB.empty() ? "" : modeParent(modesB[s + 1], "slide:");
+    std::string support = modesB.empty() ? "" : modeParent(modesB[s], "slide:");
     if (!support.empty()) {
       if (const Pose* ps = poseOf(support, s)) {
         Vector3d n = rot(*ps) * Vector3d::UnitZ();

@@ -359,14 +359,18 @@ void PathProblem::Impl::addCollisionTerms() {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       touching.insert({std::min(ra, rb), std::max(ra, rb)});
     };
-    // Frames of an action touch around its switch: within a quarter phase in P3, the two
-    // slices of the switch in P1/P2. A switched object also leaves (or reaches) whatever it
-    // rested on in the loaded scene.
-    const int window = isP3() ? std::max(1, options.slicesPerPhase / 4) : 0;
+    // Frames of an action touch at its switch: exempt from one slice before to one after it
+    // in P3 (the slices whose velocities the contact changes), at the two slices of the
+    // switch in P1/P2. A wider window let a striker pass through its target before the hit
+    // (RSS'18 p1: 3 cm two slices earlier, caught by corvid verify). A switched object also
+    // leaves (or reaches) whatever it rested on, at the switch only: a ball lifted off the
+    // table must not sink into it one slice later.
+    const int window = isP3() ? 1 : 0;
     for (int j = 0; j < K; ++j) {
       const int s = layout.switchSlice[j];
       if (s < 0 || t < s - 1 - window || t > s + window) continue;
       for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
+      if (t < s - 1 || t > s) continue;
       for (int f : model.switchedFrames[j]) {
         const FrameMode& m = model.modes[j + 1][f];
         if (m.parent >= 0) mark(f, m.parent);

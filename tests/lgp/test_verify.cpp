@@ -115,7 +115,9 @@ TEST(Verify, SinkingIntoTheBucketFailsPenetrationAndGoalMiss) {
 }
 
 TEST(Verify, ImpulseExchangeMomentum) {
-  // A held stick of mass 0.5 moving at 1 m/s stops; a ball of mass 0.25 leaves at 2 m/s.
+  // A flying stick of mass 0.5 moving at 1 m/s stops; a ball of mass 0.25 leaves at 2 m/s.
+  // As in the path optimiser, the exchange at slice s is the velocity change into s:
+  // (p_s - p_{s-1}) - (p_{s-1} - p_{s-2}).
   Trajectory t;
   t.dt = 0.1;
   t.slices = 5;
@@ -128,10 +130,10 @@ TEST(Verify, ImpulseExchangeMomentum) {
     stick.poses.push_back({xs[s], 0, 1, 1, 0, 0, 0});
     ball.poses.push_back({xb[s] + 0.03, 0, 1, 1, 0, 0, 0});
     stick.modes.push_back("free");
-    ball.modes.push_back(s < 2 ? "stable:table" : "free");
+    ball.modes.push_back(s < 3 ? "stable:table" : "free");
   }
   t.frames = {stick, ball};
-  t.skeleton.push_back({"hit", {"stick", "redBall"}, 2,
+  t.skeleton.push_back({"hit", {"stick", "redBall"}, 3,
                         {ModeEffect{Predicate::kTouch, {"stick", "redBall"}, false},
                          ModeEffect{Predicate::kImpulse, {"stick", "redBall"}, false},
                          ModeEffect{Predicate::kDynFree, {"redBall"}, true}}});
@@ -141,6 +143,21 @@ TEST(Verify, ImpulseExchangeMomentum) {
   t.frames[1].mass = 0.5;
   checks = verifyTrajectory(t, VerifyTolerances{});
   EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-9);
+  // A part rigidly fixed to the striker (a hook's tip) adds its mass to the striker's.
+  t.frames[1].mass = 0.25;
+  t.frames[0].mass = 0.4;
+  TrajectoryFrame tip{"stickTip", "ssBox", {0.2, 0.04, 0.04, 0.01}, 0.01, 0.1, {}, "object", {}, {}};
+  for (int s = 0; s < 5; ++s) {
+    tip.poses.push_back({xs[s] + 0.5, 0.2, 1, 1, 0, 0, 0});
+    tip.modes.push_back("stable:stick");
+  }
+  t.frames.push_back(tip);
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
+  // A held striker is moved by the robot, which absorbs the reaction: no balance to check.
+  for (auto& m : t.frames[0].modes) m = "stable:gripperR";
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 0);
 }
 
 TEST(Verify, SignedDistanceClosedForms) {
