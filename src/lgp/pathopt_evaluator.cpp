@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "lgp/verify.hpp"
 #include "pathopt/bound.hpp"
 
 namespace corvid::lgp {
@@ -32,9 +33,21 @@ class PathoptWorker : public BoundWorker {
     out.seconds = r->seconds;
     out.status = pathopt::boundStatusName(r->status);
     if (!r->message.empty() && !r->feasible) out.status += ": " + r->message;
-    if (job.level == pathopt::BoundLevel::kPath && r->feasible)
+    if (job.level == pathopt::BoundLevel::kPath && r->feasible) {
       out.trajectory = std::make_shared<Trajectory>(
           makeTrajectory(scene_, *job.skeleton, *r, task_, o.gravity));
+      // A solution must pass `corvid verify`: the checks a user runs on the file alone
+      // (free flight, rigidity, slides, momentum, interpenetration, the goal). A path that
+      // satisfies the program within its tolerance but not these is not a solution.
+      std::string failed;
+      for (const auto& c : verifyTrajectory(*out.trajectory, VerifyTolerances{}))
+        if (!c.ok()) failed += (failed.empty() ? "" : ", ") + c.name + " " + c.where;
+      if (!failed.empty()) {
+        out.feasible = false;
+        out.trajectory.reset();
+        out.status = "verify-failed: " + failed;
+      }
+    }
     if (job.level == pathopt::BoundLevel::kSequence && r->feasible) out.warmStart = r;
     return out;
   }
