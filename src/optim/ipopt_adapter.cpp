@@ -27,32 +27,38 @@ IpoptAdapter::IpoptAdapter(const Problem& problem, const Eigen::VectorXd& x0,
     jacCol_.push_back(in.col[i]);
   }
   if (options.hessian == HessianMode::kGaussNewton) {
-    // Entries of each cost row, then all pairs (lower triangle) of those entries.
+    // Entries of each cost row (contiguous, see Problem::addTerm), then all pairs (lower
+    // triangle) of those entries. Consecutive rows over the same columns (every row of a
+    // term declared dense) share one table of Hessian slots.
     const KindStructure& cs = problem.structure(TermKind::kCost);
-    std::vector<std::vector<int>> rowEntries(cs.rows);
-    for (size_t e = 0; e < cs.row.size(); ++e) rowEntries[cs.row[e]].push_back(static_cast<int>(e));
     std::unordered_map<long long, int> index;
-    for (const auto& entries : rowEntries) {
-      for (size_t a = 0; a < entries.size(); ++a) {
-        for (size_t b = 0; b <= a; ++b) {
-          int ea = entries[a], eb = entries[b];
-          int ca = cs.col[ea], cb = cs.col[eb];
-          if (ca < cb) {
-            std::swap(ca, cb);
-            std::swap(ea, eb);
-          }
+    costRowStart_.assign(cs.rows + 1, 0);
+    for (size_t e = 0; e < cs.row.size(); ++e) ++costRowStart_[cs.row[e] + 1];
+    for (int r = 0; r < cs.rows; ++r) costRowStart_[r + 1] += costRowStart_[r];
+    costRowTable_.assign(cs.rows, -1);
+    for (int r = 0; r < cs.rows; ++r) {
+      const int first = costRowStart_[r], m = costRowStart_[r + 1] - first;
+      if (r > 0 && costRowStart_[r] - costRowStart_[r - 1] == m &&
+          std::equal(cs.col.begin() + first, cs.col.begin() + first + m,
+                     cs.col.begin() + costRowStart_[r - 1])) {
+        costRowTable_[r] = costRowTable_[r - 1];
+        continue;
+      }
+      costRowTable_[r] = static_cast<int>(pairTables_.size());
+      pairTables_.emplace_back();
+      std::vector<int>& table = pairTables_.back();
+      for (int a = 0; a < m; ++a) {
+        for (int b = 0; b <= a; ++b) {
+          const int ca = std::max(cs.col[first + a], cs.col[first + b]);
+          const int cb = std::min(cs.col[first + a], cs.col[first + b]);
           const long long key = static_cast<long long>(ca) * n_ + cb;
           auto it = index.find(key);
-          int k;
           if (it == index.end()) {
-            k = static_cast<int>(hessRow_.size());
-            index.emplace(key, k);
+            it = index.emplace(key, static_cast<int>(hessRow_.size())).first;
             hessRow_.push_back(ca);
             hessCol_.push_back(cb);
-          } else {
-            k = it->second;
           }
-          hessPairs_.push_back({ea, eb, k});
+          table.push_back(it->second);
         }
       }
     }
@@ -220,9 +226,21 @@ bool IpoptAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Num
   }
   if (!update(x)) return false;
   std::fill(values, values + nele, 0.0);
+  // Pairs with a zero Jacobian entry add exactly zero: only the rows' nonzeros are paired.
   const Eigen::VectorXd& J = eval_.cost.jacobian;
-  for (const HessPair& p : hessPairs_) {
-    values[p.index] += 2.0 * objFactor * J[p.entryA] * J[p.entryB];
+  std::vector<int>& nz = nonzeroScratch_;
+  for (size_t r = 0; r + 1 < costRowStart_.size(); ++r) {
+    const int first = costRowStart_[r], m = costRowStart_[r + 1] - first;
+    nz.clear();
+    for (int a = 0; a < m; ++a)
+      if (J[first + a] != 0.0) nz.push_back(a);
+    const std::vector<int>& table = pairTables_[costRowTable_[r]];
+    for (size_t i = 0; i < nz.size(); ++i) {
+      const int a = nz[i];
+      const double ja = 2.0 * objFactor * J[first + a];
+      const int base = a * (a + 1) / 2;
+      for (size_t k = 0; k <= i; ++k) values[table[base + nz[k]]] += ja * J[first + nz[k]];
+    }
   }
   if (options_.cycleDamping) {
     updateDamping(x);

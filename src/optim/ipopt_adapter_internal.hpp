@@ -59,9 +59,6 @@ class IpoptAdapter : public Ipopt::TNLP {
  private:
   bool update(const Ipopt::Number* x);
 
-  struct HessPair {
-    int entryA, entryB, index;
-  };
 
   struct CurvatureTerm {
     int term;      // index into problem.terms()
@@ -78,7 +75,11 @@ class IpoptAdapter : public Ipopt::TNLP {
   int n_ = 0, mEq_ = 0, mIneq_ = 0;
   std::vector<int> jacRow_, jacCol_;
   std::vector<int> hessRow_, hessCol_;
-  std::vector<HessPair> hessPairs_;
+  // Gauss-Newton Hessian of the costs: per cost row its first entry (size rows + 1) and its
+  // table of Hessian slots for the local pairs (a, b <= a) at a (a + 1) / 2 + b.
+  std::vector<int> costRowStart_, costRowTable_;
+  std::vector<std::vector<int>> pairTables_;
+  std::vector<int> nonzeroScratch_;
   std::vector<int> hessDiagonal_;  // Hessian entries on the diagonal
   // Cycle damping: the last two Hessian points, the step between them, the state.
   Eigen::VectorXd dampX_, dampStep_;

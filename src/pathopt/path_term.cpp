@@ -25,12 +25,26 @@ const geometry::SceneState& PathContext::state(int t, const Eigen::VectorXd& x) 
   if (t < 0) return *prefix_;
   const int n = numQ(t);
   const double* seg = x.data() + layout_.varOffset[t];
-  if (!valid_[t] || std::memcmp(cached_[t].data(), seg, sizeof(double) * n) != 0) {
+  const size_t bytes = sizeof(double) * static_cast<size_t>(n);
+  if (valid_[t] && std::memcmp(cached_[t].data(), seg, bytes) == 0) return *states_[t];
+  if (!probing_) {
     cached_[t] = Eigen::Map<const Eigen::VectorXd>(seg, n);
     states_[t]->setQ(cached_[t]);
     valid_[t] = true;
+    return *states_[t];
   }
-  return *states_[t];
+  if (probeStates_.empty()) {
+    probeStates_.resize(states_.size());
+    probeCached_.resize(states_.size());
+  }
+  if (!probeStates_[t]) {
+    probeStates_[t] = std::make_unique<geometry::SceneState>(model_.configs[layout_.epoch[t]]);
+  } else if (probeCached_[t].size() == n && std::memcmp(probeCached_[t].data(), seg, bytes) == 0) {
+    return *probeStates_[t];
+  }
+  probeCached_[t] = Eigen::Map<const Eigen::VectorXd>(seg, n);
+  probeStates_[t]->setQ(probeCached_[t]);
+  return *probeStates_[t];
 }
 
 PathTerm::PathTerm(std::string name, std::string group, PathContext& ctx, std::vector<int> slices,
@@ -92,6 +106,11 @@ void PathTerm::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& wei
   Eigen::MatrixXd J0 = Eigen::MatrixXd::Zero(dim_, nv), Jp(dim_, nv);
   compute(x, v, J0);
   const Eigen::VectorXd g0 = J0.transpose() * weights;
+  struct Probe {
+    PathContext& ctx;
+    explicit Probe(PathContext& c) : ctx(c) { ctx.setProbing(true); }
+    ~Probe() { ctx.setProbing(false); }
+  } probe(ctx_);
   // Forward differences of J^T w: one evaluation per column (central ones cost two and
   // gain nothing that matters for a Hessian approximation); the step balances truncation
   // against the rounding of the Jacobian entries.

@@ -2,9 +2,9 @@
 // tray (tests/pathopt/scenes/two_arm_grasp_place.yaml). Targets (issue 4): P1 < 5 ms,
 // P2 < 30 ms, P3 at 20 slices per phase < 300 ms, P3 growing about linearly with the slices
 // per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
-// _LBFGS and _Curvature variants compare the Hessian choices (default: Gauss-Newton without
-// the numeric constraint curvature, which is the fallback), _Ompl starts P3 from the OMPL
-// initialisation, _Undamped switches the two-cycle damping off.
+// _LBFGS and _GaussNewton variants compare the Hessian choices (default: Gauss-Newton plus
+// the numeric constraint curvature; _GaussNewton leaves that out, which is the fallback),
+// _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off.
 
 #include <benchmark/benchmark.h>
 
@@ -38,13 +38,13 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kCurvature, kOmpl, kUndamped };
+enum class Variant { kDefault, kLbfgs, kGaussNewton, kOmpl, kUndamped };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
   o.slicesPerPhase = slices;
   if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
-  if (v == Variant::kCurvature) o.numericCurvature = true;
+  if (v == Variant::kGaussNewton) o.numericCurvature = false;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
   return o;
@@ -83,11 +83,14 @@ void BM_P2_GraspPlace_LBFGS(benchmark::State& s) { run(s, BoundLevel::kSequence,
 void BM_P3_GraspPlace_LBFGS(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kLbfgs, static_cast<int>(s.range(0)));
 }
-void BM_P2_GraspPlace_Curvature(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kCurvature, 20);
+void BM_P1_GraspPlace_GaussNewton(benchmark::State& s) {
+  run(s, BoundLevel::kPose, Variant::kGaussNewton, 20);
 }
-void BM_P3_GraspPlace_Curvature(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kCurvature, static_cast<int>(s.range(0)));
+void BM_P2_GraspPlace_GaussNewton(benchmark::State& s) {
+  run(s, BoundLevel::kSequence, Variant::kGaussNewton, 20);
+}
+void BM_P3_GraspPlace_GaussNewton(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kGaussNewton, static_cast<int>(s.range(0)));
 }
 
 void BM_P3_GraspPlace_Ompl(benchmark::State& s) {
@@ -106,8 +109,9 @@ BENCHMARK(BM_P3_GraspPlace)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillise
 BENCHMARK(BM_P1_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_LBFGS)->Arg(20)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_Curvature)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Curvature)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P1_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_GaussNewton)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
