@@ -33,18 +33,36 @@ const geometry::SceneState& PathContext::state(int t, const Eigen::VectorXd& x) 
     valid_[t] = true;
     return *states_[t];
   }
+  // A probe usually moves one entry of the slice from the cached x; every term probing
+  // that entry with the same step shares its state (one slot per entry, one for the rest).
+  int slot = n;
+  if (valid_[t]) {
+    int differing = 0, last = -1;
+    for (int i = 0; i < n && differing < 2; ++i)
+      if (seg[i] != cached_[t][i]) {
+        ++differing;
+        last = i;
+      }
+    if (differing == 1) slot = last;
+  }
   if (probeStates_.empty()) {
     probeStates_.resize(states_.size());
     probeCached_.resize(states_.size());
   }
-  if (!probeStates_[t]) {
-    probeStates_[t] = std::make_unique<geometry::SceneState>(model_.configs[layout_.epoch[t]]);
-  } else if (probeCached_[t].size() == n && std::memcmp(probeCached_[t].data(), seg, bytes) == 0) {
-    return *probeStates_[t];
+  if (probeStates_[t].empty()) {
+    probeStates_[t].resize(static_cast<size_t>(n) + 1);
+    probeCached_[t].resize(static_cast<size_t>(n) + 1);
   }
-  probeCached_[t] = Eigen::Map<const Eigen::VectorXd>(seg, n);
-  probeStates_[t]->setQ(probeCached_[t]);
-  return *probeStates_[t];
+  auto& state = probeStates_[t][static_cast<size_t>(slot)];
+  Eigen::VectorXd& cached = probeCached_[t][static_cast<size_t>(slot)];
+  if (!state) {
+    state = std::make_unique<geometry::SceneState>(model_.configs[layout_.epoch[t]]);
+  } else if (cached.size() == n && std::memcmp(cached.data(), seg, bytes) == 0) {
+    return *state;
+  }
+  cached = Eigen::Map<const Eigen::VectorXd>(seg, n);
+  state->setQ(cached);
+  return *state;
 }
 
 PathTerm::PathTerm(std::string name, std::string group, PathContext& ctx, std::vector<int> slices,

@@ -27,9 +27,9 @@ class PathContext {
   const SliceLayout& layout() const { return layout_; }
   /// The state of slice t at x (t < 0: the initial configuration, independent of x).
   const geometry::SceneState& state(int t, const Eigen::VectorXd& x);
-  /// While probing (finite differences around one x), states of perturbed points go to a
-  /// second per-slice state, so the state at the unperturbed x stays cached and the next
-  /// term evaluated there does not recompute its forward kinematics.
+  /// While probing (finite differences around one x), states of perturbed points go to
+  /// separate per-slice states, so the state at the unperturbed x stays cached, and terms
+  /// that probe the same entry by the same step share one forward-kinematics pass.
   void setProbing(bool on) { probing_ = on; }
   const geometry::Scene& config(int t) const;
   int epoch(int t) const { return t < 0 ? 0 : layout_.epoch[t]; }
@@ -43,8 +43,10 @@ class PathContext {
   std::vector<std::unique_ptr<geometry::SceneState>> states_;
   std::vector<Eigen::VectorXd> cached_;
   std::vector<bool> valid_;
-  std::vector<std::unique_ptr<geometry::SceneState>> probeStates_;  // lazily made
-  std::vector<Eigen::VectorXd> probeCached_;
+  // Probe states per slice (lazily made): slot i holds x with only entry i moved from the
+  // cached x, slot numQ any other point.
+  std::vector<std::vector<std::unique_ptr<geometry::SceneState>>> probeStates_;
+  std::vector<std::vector<Eigen::VectorXd>> probeCached_;
   bool probing_ = false;
   std::unique_ptr<geometry::SceneState> prefix_;
 };
