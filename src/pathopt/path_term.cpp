@@ -25,12 +25,44 @@ const geometry::SceneState& PathContext::state(int t, const Eigen::VectorXd& x) 
   if (t < 0) return *prefix_;
   const int n = numQ(t);
   const double* seg = x.data() + layout_.varOffset[t];
-  if (!valid_[t] || std::memcmp(cached_[t].data(), seg, sizeof(double) * n) != 0) {
+  const size_t bytes = sizeof(double) * static_cast<size_t>(n);
+  if (valid_[t] && std::memcmp(cached_[t].data(), seg, bytes) == 0) return *states_[t];
+  if (!probing_) {
     cached_[t] = Eigen::Map<const Eigen::VectorXd>(seg, n);
     states_[t]->setQ(cached_[t]);
     valid_[t] = true;
+    return *states_[t];
   }
-  return *states_[t];
+  // A probe usually moves one entry of the slice from the cached x; every term probing
+  // that entry with the same step shares its state (one slot per entry, one for the rest).
+  int slot = n;
+  if (valid_[t]) {
+    int differing = 0, last = -1;
+    for (int i = 0; i < n && differing < 2; ++i)
+      if (seg[i] != cached_[t][i]) {
+        ++differing;
+        last = i;
+      }
+    if (differing == 1) slot = last;
+  }
+  if (probeStates_.empty()) {
+    probeStates_.resize(states_.size());
+    probeCached_.resize(states_.size());
+  }
+  if (probeStates_[t].empty()) {
+    probeStates_[t].resize(static_cast<size_t>(n) + 1);
+    probeCached_[t].resize(static_cast<size_t>(n) + 1);
+  }
+  auto& state = probeStates_[t][static_cast<size_t>(slot)];
+  Eigen::VectorXd& cached = probeCached_[t][static_cast<size_t>(slot)];
+  if (!state) {
+    state = std::make_unique<geometry::SceneState>(model_.configs[layout_.epoch[t]]);
+  } else if (cached.size() == n && std::memcmp(cached.data(), seg, bytes) == 0) {
+    return *state;
+  }
+  cached = Eigen::Map<const Eigen::VectorXd>(seg, n);
+  state->setQ(cached);
+  return *state;
 }
 
 PathTerm::PathTerm(std::string name, std::string group, PathContext& ctx, std::vector<int> slices,
@@ -92,6 +124,11 @@ void PathTerm::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& wei
   Eigen::MatrixXd J0 = Eigen::MatrixXd::Zero(dim_, nv), Jp(dim_, nv);
   compute(x, v, J0);
   const Eigen::VectorXd g0 = J0.transpose() * weights;
+  struct Probe {
+    PathContext& ctx;
+    explicit Probe(PathContext& c) : ctx(c) { ctx.setProbing(true); }
+    ~Probe() { ctx.setProbing(false); }
+  } probe(ctx_);
   // Forward differences of J^T w: one evaluation per column (central ones cost two and
   // gain nothing that matters for a Hessian approximation); the step balances truncation
   // against the rounding of the Jacobian entries.
