@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -26,18 +27,13 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from corvid_exe import corvid  # noqa: E402
+
 SHARED = os.environ.get("CORVID_SHARED_DIR") or os.path.join(os.path.dirname(ROOT), "shared")
 SKELETON = "(grasp gripperL blueBall) (throw gripperL blueBall) (sit blueBall bucket)"
 LGP_RUN = "p4-throw.rss18.p4.s1"
 CLASSICAL_RUN = "default.gripper.prob01.s1"
-
-
-def corvid():
-    exe = os.environ.get("CORVID")
-    if exe:
-        return exe
-    built = sorted(glob.glob(os.path.join(ROOT, "build*", "bin", "corvid")), key=os.path.getmtime)
-    return built[-1] if built else "corvid"
 
 
 class RealLgpSuite(unittest.TestCase):

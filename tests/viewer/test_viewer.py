@@ -11,12 +11,12 @@ chromium on PATH). Standalone: CORVID=build/bin/corvid /usr/bin/python3 tests/vi
 """
 
 import concurrent.futures
-import glob
 import json
 import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -28,16 +28,11 @@ import numpy  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from corvid_exe import corvid  # noqa: E402
+
 FIXTURE = os.path.join(HERE, "ball_throw.trajectory.json")
 REAL = os.path.join(HERE, "p4_throw.trajectory.json")
-
-
-def corvid():
-    exe = os.environ.get("CORVID")
-    if exe:
-        return exe
-    built = sorted(glob.glob(os.path.join(ROOT, "build*", "bin", "corvid")), key=os.path.getmtime)
-    return built[-1] if built else "corvid"
 
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
