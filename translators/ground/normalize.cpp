@@ -236,19 +236,29 @@ class Normalizer {
     return out;
   }
 
+  /// The variables of an auxiliary atom over `free`: a fresh table holding their types,
+  /// the renaming from `vt`'s indices into it, and the atom's arguments in that order.
+  struct AuxVariables {
+    VarTable table;
+    std::unordered_map<int, int> rename;
+    std::vector<Arg> head;
+  };
+  static AuxVariables auxVariables(const std::vector<int>& free, const VarTable& vt) {
+    AuxVariables a;
+    for (int v : free) {
+      a.rename[v] = a.table.add(vt.types[v]);
+      a.head.push_back(a.rename[v]);
+    }
+    return a;
+  }
+
   NF forallAux(const std::vector<int>& vars, const NF& body, const VarTable& vt) {
     NF ex;
     ex.k = NF::K::kExists;
     ex.vars = vars;
     ex.ch.push_back(negate(body));
     std::vector<int> free = freeVars(ex);
-    VarTable avt;
-    std::unordered_map<int, int> m;
-    std::vector<Arg> head;
-    for (int v : free) {
-      m[v] = avt.add(vt.types[v]);
-      head.push_back(m[v]);
-    }
+    auto [avt, m, head] = auxVariables(free, vt);
     renameAll(ex, m, vt, avt);
     NF prepared = simplify(expand(ex, avt), avt);
     int pred = newAuxPredicate("@exists", static_cast<int>(free.size()), auxLoc_, auxFile_);
@@ -348,13 +358,7 @@ class Normalizer {
   /// are grounded only for relevant bindings instead of all object tuples.
   NLiteral makeAux(const NF& sub, const VarTable& vt, const std::vector<NLiteral>& context) {
     std::vector<int> free = freeVars(sub);
-    VarTable avt;
-    std::unordered_map<int, int> m;
-    std::vector<Arg> head;
-    for (int v : free) {
-      m[v] = avt.add(vt.types[v]);
-      head.push_back(m[v]);
-    }
+    auto [avt, m, head] = auxVariables(free, vt);
     NF body;
     body.k = NF::K::kAnd;
     body.ch.push_back(sub);
