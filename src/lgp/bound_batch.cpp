@@ -60,12 +60,10 @@ Solution makeSolution(int node, const std::vector<task::OperatorId>& operators,
 }
 
 std::uint64_t mixSeed(std::uint64_t x) {
-  // MurmurHash3's 64-bit finaliser.
-  x ^= x >> 33;
-  x *= 0xff51afd7ed558ccdULL;
-  x ^= x >> 33;
-  x *= 0xc4ceb9fe1a85ec53ULL;
-  return x ^ (x >> 33);
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
 }
 
 }  // namespace corvid::lgp

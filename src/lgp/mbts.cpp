@@ -1,7 +1,6 @@
 #include "lgp/mbts.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -9,7 +8,7 @@
 #include <set>
 #include <thread>
 
-#include "lgp/outcome_pipe.hpp"
+#include "lgp/bound_batch.hpp"
 #include "lgp/symbolic_state.hpp"
 
 namespace corvid::lgp {
@@ -62,13 +61,6 @@ struct Node {
   double cost[3] = {0, 0, 0};
   std::shared_ptr<BoundOutcome> outcome[3];
 };
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 using Queue = std::set<std::pair<double, int>>;
 
@@ -235,56 +227,22 @@ class Search {
       const Node& node = nodes_[batch[i]];
       jobs[i].skeleton = &skeletons[i];
       jobs[i].level = level;
-      jobs[i].seed = mix(opt_.seed ^ mix(static_cast<std::uint64_t>(node.id) * 4 + li));
+      jobs[i].seed = mixSeed(opt_.seed ^ mixSeed(static_cast<std::uint64_t>(node.id) * 4 + li));
       jobs[i].previous = li > 0 && node.outcome[li - 1] ? node.outcome[li - 1].get() : nullptr;
       jobs[i].timeLimit = remaining;
       if (opt_.levelTimeLimit[li] > 0) jobs[i].timeLimit = std::min(remaining, opt_.levelTimeLimit[li]);
     }
-    std::atomic<std::size_t> next{0};
-    auto work = [&](BoundWorker* w) {
-      for (std::size_t i = next++; i < jobs.size(); i = next++) {
-        try {
-          outcomes[i] = w->evaluate(jobs[i]);
-        } catch (const std::exception& e) {
-          outcomes[i] = BoundOutcome{};
-          outcomes[i].status = std::string("error: ") + e.what();
-        }
-      }
-    };
-    std::size_t nThreads = std::min(workers_.size(), jobs.size());
-    if (opt_.processes) {
-      evaluateInChildProcesses(*workers_[0], jobs, outcomes, workers_.size());
-    } else if (nThreads <= 1) {
-      work(workers_[0].get());
-    } else {
-      std::vector<std::thread> threads;
-      for (std::size_t t = 0; t < nThreads; ++t) threads.emplace_back(work, workers_[t].get());
-      for (auto& t : threads) t.join();
-    }
+    evaluateBoundJobs(workers_, jobs, outcomes, opt_.processes);
     for (std::size_t i = 0; i < batch.size(); ++i) merge(batch[i], li, skeletons[i], outcomes[i]);
   }
 
   void merge(int n, int li, const pathopt::Skeleton& sk, BoundOutcome& o) {
-    BoundRecord r;
-    r.node = n;
-    r.skeleton = skeletonText(sk);
-    r.level = li + 1;
-    r.feasible = o.feasible;
-    r.cost = o.cost;
-    r.eqViolation = o.eqViolation;
-    r.ineqViolation = o.ineqViolation;
-    r.iterations = o.iterations;
-    r.seconds = o.seconds;
-    r.time = elapsed();
-    r.status = o.status;
-    result_.records.push_back(r);
-    ++result_.stats.bounds[li];
-    result_.stats.boundSeconds[li] += o.seconds;
+    const BoundRecord r = boundRecord(n, sk, li + 1, o, elapsed());
+    addBoundRecord(result_, r);
 
     Node& node = nodes_[n];
     if (node.dead) return;
     if (!o.feasible) {
-      ++result_.stats.infeasible[li];
       node.mark[li] = Mark::kInfeasible;
       kill(n);
       if (li == 0 && opt_.generalise) generalise(n);
