@@ -328,6 +328,20 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
       objectiveHistory_.clear();
     }
   }
+  if (options_.progressIterations > 0) {
+    violationHistory_.push_back(infPr);
+    const int k = options_.progressIterations;
+    const int n = static_cast<int>(violationHistory_.size());
+    if (n >= 2 * k) {
+      const auto split = violationHistory_.end() - k;
+      const double before = *std::min_element(violationHistory_.begin(), split);
+      const double recent = *std::min_element(split, violationHistory_.end());
+      if (recent > options_.progressViolation && recent >= options_.progressFactor * before) {
+        noProgress_ = true;
+        return false;
+      }
+    }
+  }
   if (options_.timeLimit > 0) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -51,6 +51,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   int jacobianNonzeros() const { return static_cast<int>(jacRow_.size()); }
   bool timedOut() const { return timedOut_; }
   bool stalled() const { return stalled_; }
+  bool noProgress() const { return noProgress_; }
   int iterations() const { return iterations_; }
   bool hasFinal() const { return hasFinal_; }
   const Eigen::VectorXd& finalX() const { return finalX_; }
@@ -94,6 +95,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   std::chrono::steady_clock::time_point start_;
   bool timedOut_ = false;
   bool stalled_ = false;
+  bool noProgress_ = false;
+  std::vector<double> violationHistory_;  // inf_pr of consecutive regular-mode iterations
   std::vector<double> objectiveHistory_;  // objective of consecutive feasible iterations
   int iterations_ = 0;
   bool hasFinal_ = false;

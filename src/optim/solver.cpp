@@ -45,6 +45,8 @@ std::string SolverOptions::validate() const {
     if (name.empty()) out << "ipoptOptions has an option without a name. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (stallIterations < 0) out << "stallIterations must be >= 0. ";
+  if (progressIterations < 0) out << "progressIterations must be >= 0. ";
+  if (!(progressFactor > 0 && progressFactor <= 1)) out << "progressFactor must be in (0, 1]. ";
   if (!(stallRelativeDecrease >= 0)) out << "stallRelativeDecrease must be >= 0. ";
   if (!(stallConstraintTolerance > 0)) out << "stallConstraintTolerance must be positive. ";
   std::string s = out.str();
@@ -228,6 +230,10 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {
     result.status = SolverStatus::kConverged;
     result.message = "feasible, objective stalled";
+  }
+  if (status == Ipopt::User_Requested_Stop && nlp->noProgress()) {
+    result.status = SolverStatus::kInfeasible;
+    result.message = "violation stalled";
   }
   result.iterations = nlp->iterations();
   if (nlp->hasFinal()) {

@@ -41,6 +41,14 @@ struct SolverOptions {
   int stallIterations = 0;
   double stallRelativeDecrease = 1e-3;
   double stallConstraintTolerance = 1e-4;
+  /// Give up, reporting local infeasibility ("violation stalled"), once the smallest
+  /// constraint violation (inf_pr) of the last progressIterations iterations is above
+  /// progressViolation and not below progressFactor times the smallest one before them. For
+  /// searches that run many hopeless programs: a solve that stopped reducing its violation
+  /// rarely starts again before its time limit. 0 disables.
+  int progressIterations = 0;
+  double progressFactor = 0.5;
+  double progressViolation = 1e-2;
   /// Levenberg-Marquardt damping against two-cycles (kGaussNewton only): when the accepted
   /// steps of consecutive iterations reverse direction (cosine below -0.8) twice in a row,
   /// the Gauss-Newton diagonal is scaled by (1 + rho), rho starting at 1 and growing 4x per
