@@ -80,7 +80,12 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
     const int dim = terms[i].term->dimension();
     const int row = pp.problem().termRow(static_cast<int>(i));
     TermTotals& tt = totals[pp.termGroup(static_cast<int>(i))];
+    double violated = 0;
     for (int k = 0; k < dim; ++k) {
+      if (terms[i].kind == optim::TermKind::kEquality)
+        violated += std::abs(e.equality.value[row + k]);
+      else if (terms[i].kind == optim::TermKind::kInequality)
+        violated += std::max(0.0, e.inequality.value[row + k]);
       switch (terms[i].kind) {
         case optim::TermKind::kCost: tt.cost += e.cost.value[row + k] * e.cost.value[row + k]; break;
         case optim::TermKind::kEquality: tt.equality += std::abs(e.equality.value[row + k]); break;
@@ -89,8 +94,12 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
           break;
       }
     }
+    if (violated > 1e-6) r.worstTerms.emplace_back(terms[i].term->name(), violated);
   }
   r.terms.assign(totals.begin(), totals.end());
+  std::sort(r.worstTerms.begin(), r.worstTerms.end(),
+            [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (r.worstTerms.size() > 5) r.worstTerms.resize(5);
   auto keep = std::make_shared<CoarseSolution>();
   keep->x = sr.x;
   r.internal = keep;
@@ -115,6 +124,35 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   auto used = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  if (!r.feasible && level == BoundLevel::kSequence && options.contactSides > 0) {
+    // Contact sides: a guided first solve puts the striker (pusher) on one side of its
+    // object, then the bound's own program is solved from there.
+    int total = r.iterations;
+    for (int k = 0; k < options.contactSides; ++k) {
+      if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
+      const ContactSeed seed = pp.contactSeed(k, options.contactSides);
+      if (seed.guides.empty()) break;
+      PathProblem guided(scene, skeleton, level, options, coarse, coarseX);
+      guided.addGuides(seed, 1e4);
+      Eigen::VectorXd xs = x0;
+      for (auto [v, value] : seed.values) xs[v] = value;
+      PathOptions go = options;
+      go.solver.maxIterations = std::min(go.solver.maxIterations, options.guidedIterations);
+      const double left = timeLimit > 0 ? timeLimit - used() : 0;
+      BoundResult rg = solveBuilt(guided, xs, go, left);
+      total += rg.iterations;
+      const Eigen::VectorXd xg = static_cast<const CoarseSolution*>(rg.internal.get())->x;
+      BoundResult ra = solveBuilt(pp, xg, options, timeLimit > 0 ? timeLimit - used() : 0);
+      total += ra.iterations;
+      if (ra.feasible || ra.equalityViolation + ra.inequalityViolation <
+                             r.equalityViolation + r.inequalityViolation) {
+        r = std::move(ra);
+        r.message += " (contact side " + std::to_string(k) + ")";
+      }
+      r.iterations = total;
+      if (r.feasible) return r;
+    }
+  }
   if (!r.feasible && level != BoundLevel::kPath && options.restarts > 0) {
     const std::vector<int> robot = pp.robotVariables();
     std::mt19937 rng(options.seed * 7919u + static_cast<unsigned>(level));

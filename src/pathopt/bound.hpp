@@ -72,6 +72,10 @@ struct BoundResult {
   std::vector<int> switchSlices;
   /// Totals per named term group (e.g. "control", "touch", "impulse", "collision").
   std::vector<std::pair<std::string, TermTotals>> terms;
+  /// The constraint terms violated most at the end of the solve (name such as
+  /// "touch:stickTip-redBall@12", summed violation), worst first, at most five: what a
+  /// puzzle author looks at when a skeleton they expected to work is infeasible.
+  std::vector<std::pair<std::string, double>> worstTerms;
 
   /// Decision variables and the slice layout behind them, so a P3 solve can be initialised
   /// from this P2 result (opaque to callers).

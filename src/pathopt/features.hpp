@@ -240,31 +240,58 @@ class Impulse : public PathTerm {
   bool momentum_;
 };
 
-/// Straight-line push of Y by X at t: the contact normal (from Y to X) has no component
-/// along Y's y axis (equality) and points against Y's x axis, the push direction
-/// (inequality c . x_Y <= 0). `inequality` selects which of the two rows this term holds.
+/// The direction of a straight-line push: the unit vector at angle theta (an extra decision
+/// variable of the push step, radians) in the x-y plane of the support, and its normal in
+/// that plane. Evaluated with the support's rotation at one slice (a support may move).
+struct PushDirection {
+  Eigen::Vector3d along, across;
+  Eigen::MatrixXd Jalong, Jacross;  ///< 3 x numQ of the slice: through the support's rotation
+  Eigen::Vector3d dAlong, dAcross;  ///< derivatives by theta
+};
+PushDirection pushDirection(const geometry::SceneState& s, int support, double theta);
+
+/// Straight-line push of Y by X at t along the push direction d (angle variable
+/// `angleVar` on `support`): the contact normal (from Y to X) has no component across d
+/// (equality) and points against d (inequality c . d <= 0). `inequality` selects which of
+/// the two rows this term holds.
 class PushNormal : public PathTerm {
  public:
-  PushNormal(PathContext& ctx, int t, int pusher, int object, bool inequality);
+  PushNormal(PathContext& ctx, int t, int pusher, int object, int support, int angleVar,
+             bool inequality);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
-  int x_, y_;
+  int x_, y_, support_;
   bool inequality_;
 };
 
-/// Motion of Y from t-1 to t along its x axis only: lateral displacement (equality) or
-/// backward displacement (inequality -dp . x_Y <= 0).
+/// Motion of Y from t-1 to t along the push direction only: displacement across it
+/// (equality) or backward along it (inequality -dp . d <= 0).
 class PushLine : public PathTerm {
  public:
-  PushLine(PathContext& ctx, int t, int object, bool inequality);
+  PushLine(PathContext& ctx, int t, int object, int support, int angleVar, bool inequality);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
-  int y_;
+  int y_, support_;
   bool inequality_;
+};
+
+/// sqrt(w) * (p_frame(t) - target) (3 rows, cost): pulls a frame towards a point. Only the
+/// guided restarts of solveBound use it, as a temporary aid to reach a basin (e.g. a
+/// striker on the far side of its target); no bound's own program contains it.
+class PositionGuide : public PathTerm {
+ public:
+  PositionGuide(PathContext& ctx, int t, int frame, const Eigen::Vector3d& target, double weight);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+  Eigen::Vector3d target_;
+  double scale_;
 };
 
 }  // namespace corvid::pathopt::internal

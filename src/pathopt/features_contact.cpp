@@ -224,12 +224,29 @@ void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   }
 }
 
-PushNormal::PushNormal(PathContext& ctx, int t, int pusher, int object, bool inequality)
+PushDirection pushDirection(const geometry::SceneState& s, int support, double theta) {
+  const double c = std::cos(theta), sn = std::sin(theta);
+  const Eigen::Vector3d alongLocal(c, sn, 0), acrossLocal(-sn, c, 0);
+  const Eigen::Matrix3d& R = s.rotation(support);
+  PushDirection d;
+  d.along = R * alongLocal;
+  d.across = R * acrossLocal;
+  d.dAlong = d.across;
+  d.dAcross = -d.along;
+  s.jacobianVector(support, alongLocal, d.Jalong);
+  s.jacobianVector(support, acrossLocal, d.Jacross);
+  return d;
+}
+
+PushNormal::PushNormal(PathContext& ctx, int t, int pusher, int object, int support,
+                       int angleVar, bool inequality)
     : PathTerm(pairName(ctx, t, pusher, object, inequality ? "pushSide" : "pushAlign"), "push",
-               ctx, {t}, 1),
-      x_(pusher), y_(object), inequality_(inequality) {
+               ctx, {t}, 1, {angleVar}),
+      x_(pusher), y_(object), support_(support), inequality_(inequality) {
   declareFrame(0, pusher);
   declareFrame(0, object);
+  declareFrame(0, support);
+  declareExtra(0);
 }
 
 void PushNormal::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -237,20 +254,21 @@ void PushNormal::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v
   const auto& s = st(0, x);
   const collision::DistanceResult r = collision::frameDistance(s, x_, y_);
   const Eigen::MatrixXd Jn = normalJacobian(s, x_, y_);
-  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d axis = s.rotation(y_) * axisLocal;
-  Eigen::MatrixXd Ja;
-  s.jacobianVector(y_, axisLocal, Ja);
+  const PushDirection d = pushDirection(s, support_, x[variables()[extraCol(0)]]);
+  const Eigen::Vector3d& axis = inequality_ ? d.along : d.across;
   v[0] = r.normal.dot(axis);
-  addBlock(J, 0, 0, axis.transpose() * Jn + r.normal.transpose() * Ja);
+  addBlock(J, 0, 0, axis.transpose() * Jn + r.normal.transpose() * (inequality_ ? d.Jalong : d.Jacross));
+  J(0, extraCol(0)) += r.normal.dot(inequality_ ? d.dAlong : d.dAcross);
 }
 
-PushLine::PushLine(PathContext& ctx, int t, int object, bool inequality)
+PushLine::PushLine(PathContext& ctx, int t, int object, int support, int angleVar, bool inequality)
     : PathTerm(pairName(ctx, t, object, object, inequality ? "pushForward" : "pushLine"), "push",
-               ctx, {t - 1, t}, 1),
-      y_(object), inequality_(inequality) {
+               ctx, {t - 1, t}, 1, {angleVar}),
+      y_(object), support_(support), inequality_(inequality) {
   declareFrame(0, object);
   declareFrame(1, object);
+  declareFrame(1, support);
+  declareExtra(0);
 }
 
 void PushLine::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
@@ -258,16 +276,32 @@ void PushLine::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   const auto& s0 = st(0, x);
   const auto& s1 = st(1, x);
   const Eigen::Vector3d dp = s1.position(y_) - s0.position(y_);
-  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const PushDirection d = pushDirection(s1, support_, x[variables()[extraCol(0)]]);
   const double sg = inequality_ ? -1.0 : 1.0;
-  const Eigen::Vector3d axis = s1.rotation(y_) * axisLocal;
+  const Eigen::Vector3d& axis = inequality_ ? d.along : d.across;
   v[0] = sg * dp.dot(axis);
-  Eigen::MatrixXd J0, J1, Ja;
+  Eigen::MatrixXd J0, J1;
   s0.jacobianPosition(y_, Eigen::Vector3d::Zero(), J0);
   s1.jacobianPosition(y_, Eigen::Vector3d::Zero(), J1);
-  s1.jacobianVector(y_, axisLocal, Ja);
   addBlock(J, 0, 0, -sg * axis.transpose() * J0);
-  addBlock(J, 0, 1, sg * (axis.transpose() * J1 + dp.transpose() * Ja));
+  addBlock(J, 0, 1, sg * (axis.transpose() * J1 + dp.transpose() * (inequality_ ? d.Jalong : d.Jacross)));
+  J(0, extraCol(0)) += sg * dp.dot(inequality_ ? d.dAlong : d.dAcross);
+}
+
+PositionGuide::PositionGuide(PathContext& ctx, int t, int frame, const Eigen::Vector3d& target,
+                             double weight)
+    : PathTerm(pairName(ctx, t, frame, frame, "guide"), "guide", ctx, {t}, 3), frame_(frame),
+      target_(target), scale_(std::sqrt(weight)) {
+  declareFrame(0, frame);
+}
+
+void PositionGuide::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                            Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s = st(0, x);
+  v = scale_ * (s.position(frame_) - target_);
+  Eigen::MatrixXd Jp;
+  s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp);
+  addBlock(J, 0, 0, scale_ * Jp);
 }
 
 }  // namespace corvid::pathopt::internal

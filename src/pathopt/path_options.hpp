@@ -63,6 +63,7 @@ struct PathOptions {
     s.stallIterations = 15;
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;
+    s.progressIterations = 50;
     return s;
   }
   /// Add the curvature of every nonlinear constraint (equalities, and inequalities with a
@@ -78,6 +79,16 @@ struct PathOptions {
   /// stationary points of the violation; another start often leaves them (the original
   /// added noise to every start).
   int restarts = 2;
+  /// P2: when a solve of a skeleton with an impulse exchange or a push ends infeasible, try
+  /// up to this many contact sides before the perturbed restarts: for the k-th horizontal
+  /// direction d (starting from the one that points from the struck object towards the
+  /// robot, then alternating around it), a first solve pulls the striker or pusher to the
+  /// side of the object opposite d (and a push starts along d), and the bound's own program
+  /// is solved from there. A local solver otherwise keeps the striker on whichever side it
+  /// first meets the object (a hook that must reach behind a ball to pull it).
+  int contactSides = 8;
+  /// Iteration cap of the guided first solve of each contact side.
+  int guidedIterations = 60;
   /// Iteration cap of each P1 solve (a 2-slice program: feasible ones converge in 5-30
   /// iterations on the RSS'18 puzzles, and the search runs hundreds of them).
   int poseMaxIterations = 100;

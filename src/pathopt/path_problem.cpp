@@ -32,6 +32,7 @@ struct PathProblem::Impl {
   std::vector<std::string> groups;
   double constantViolation = 0;
   std::vector<int> lambdaVars;
+  std::vector<int> pushAngleVars;  ///< per step: its push-direction variable, or -1
   std::vector<std::vector<int>> restingOn;  ///< per frame: frames it touches in the loaded scene
 
   void add(const std::shared_ptr<PathTerm>& term, TermKind kind, bool countIfConstant = true) {
@@ -80,6 +81,10 @@ struct PathProblem::Impl {
     return m;
   }
 
+  /// Angle in the x-y plane of `support` of the direction from `object` to the robot's
+  /// first link, in the loaded scene.
+  double towardsRobot(int object, int support) const;
+
   void build(const PathProblem* coarse, const Eigen::VectorXd* coarseX, const PathProblem& self);
   void addVariables();
   void addCosts();
@@ -118,6 +123,26 @@ void PathProblem::Impl::addVariables() {
         x0.conservativeResize(x0.size() + 1);
         x0[x0.size() - 1] = 0.0;
       }
+  // A push goes along a direction of its own choosing in the support's plane: one angle per
+  // push step, held over the push. It starts pointing from the object towards the robot
+  // (tools mostly bring things within reach); the contact-side restarts try the others.
+  pushAngleVars.assign(model.numSteps, -1);
+  for (int j = 0; j < model.numSteps; ++j)
+    for (int f = 0; f < scene->numFrames(); ++f) {
+      const FrameMode& m = model.modes[j + 1][f];
+      if (m.kind != ModeKind::kPush || m.since != j + 1) continue;
+      pushAngleVars[j] = problem.addVariable("pushAngle" + std::to_string(j));
+      x0.conservativeResize(x0.size() + 1);
+      x0[x0.size() - 1] = towardsRobot(f, m.parent);
+    }
+}
+
+double PathProblem::Impl::towardsRobot(int object, int support) const {
+  geometry::SceneState s0(*scene);
+  const Eigen::Vector3d base = model.robotFrames.empty() ? Eigen::Vector3d::Zero()
+                                                         : s0.position(model.robotFrames.front());
+  const Eigen::Vector3d d = s0.rotation(support).transpose() * (base - s0.position(object));
+  return std::atan2(d.y(), d.x());
 }
 
 std::optional<internal::ImpulseWindow> PathProblem::Impl::impulseWindow(
@@ -200,11 +225,16 @@ void PathProblem::Impl::addModeTerms() {
           if (m.kind == ModeKind::kPush) {
             add(std::make_shared<internal::Distance>(*ctx, t, m.pusher, f, 1.0, 0.0, "push"),
                 TermKind::kEquality);
-            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, false), TermKind::kEquality);
-            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, true), TermKind::kInequality);
+            const int angle = pushAngleVars[m.since - 1];
+            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, m.parent, angle, false),
+                TermKind::kEquality);
+            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, m.parent, angle, true),
+                TermKind::kInequality);
             if (!created && t >= 1) {
-              add(std::make_shared<internal::PushLine>(*ctx, t, f, false), TermKind::kEquality);
-              add(std::make_shared<internal::PushLine>(*ctx, t, f, true), TermKind::kInequality);
+              add(std::make_shared<internal::PushLine>(*ctx, t, f, m.parent, angle, false),
+                  TermKind::kEquality);
+              add(std::make_shared<internal::PushLine>(*ctx, t, f, m.parent, angle, true),
+                  TermKind::kInequality);
             }
           }
           break;
@@ -466,6 +496,60 @@ std::vector<int> PathProblem::robotVariables() const {
   return out;
 }
 
+int PathProblem::pushAngleVariable(int j) const { return impl_->pushAngleVars.at(j); }
+
+ContactSeed PathProblem::contactSeed(int k, int n) const {
+  const Impl& I = *impl_;
+  ContactSeed seed;
+  if (n <= 0) return seed;
+  geometry::SceneState s0(*I.scene);
+  const Eigen::Vector3d base = I.model.robotFrames.empty()
+                                   ? Eigen::Vector3d::Zero()
+                                   : s0.position(I.model.robotFrames.front());
+  // k = 0, 1, 2, ...: 0, +1, -1, +2, -2, ... steps of 2 pi / n around the robot direction.
+  const int m = (k + 1) / 2;
+  const double offset = (k % 2 == 1 ? 1.0 : -1.0) * m * 2.0 * M_PI / n;
+  auto extent = [&](int f) {
+    const auto& sh = I.scene->frame(f).shape;
+    return 0.5 * sh.size.minCoeff();
+  };
+  auto pull = [&](int striker, int object, int slice) {
+    const Eigen::Vector3d p = s0.position(object);
+    Eigen::Vector3d toRobot = base - p;
+    toRobot.z() = 0;
+    const double phi = std::atan2(toRobot.y(), toRobot.x()) + offset;
+    const Eigen::Vector3d d(std::cos(phi), std::sin(phi), 0);
+    const Eigen::Vector3d target = p - (0.5 * I.scene->frame(object).shape.size.maxCoeff() +
+                                        extent(striker) + 0.01) * d;
+    for (int t : {slice - 1, slice})
+      if (t >= 0) seed.guides.push_back({striker, t, target});
+    return phi;
+  };
+  for (int j = 0; j < I.model.numSteps; ++j) {
+    const int s = I.layout.switchSlice[j];
+    if (s < 0) continue;
+    for (const auto& c : I.model.constraints[j])
+      if (c.predicate == Predicate::kImpulse && I.impulseWindow(c)) pull(c.frames[0], c.frames[1], s);
+    if (I.pushAngleVars[j] < 0) continue;
+    for (int f = 0; f < I.scene->numFrames(); ++f) {
+      const FrameMode& fm = I.model.modes[j + 1][f];
+      if (fm.kind != ModeKind::kPush || fm.since != j + 1) continue;
+      const double phi = pull(fm.pusher, f, s);
+      const Eigen::Vector3d d = s0.rotation(fm.parent).transpose() *
+                                Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+      seed.values.emplace_back(I.pushAngleVars[j], std::atan2(d.y(), d.x()));
+    }
+  }
+  return seed;
+}
+
+void PathProblem::addGuides(const ContactSeed& seed, double weight) {
+  for (const auto& g : seed.guides)
+    impl_->add(std::make_shared<internal::PositionGuide>(*impl_->ctx, g.slice, g.frame, g.target,
+                                                         weight),
+               TermKind::kCost);
+}
+
 std::vector<SliceState> PathProblem::sliceStates(const Eigen::VectorXd& x) const {
   const Impl& I = *impl_;
   std::vector<SliceState> out;
@@ -520,6 +604,9 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
     (void)K;
     x.segment(I.layout.varOffset[t], n) = q;
   }
+  for (int j = 0; j < K; ++j)
+    if (I.pushAngleVars[j] >= 0 && C.pushAngleVars[j] >= 0)
+      x[I.pushAngleVars[j]] = coarseX[C.pushAngleVars[j]];
   return x;
 }
 

@@ -20,6 +20,18 @@
 
 namespace corvid::pathopt {
 
+/// A temporary pull of a frame's world position towards a point at one slice, and start
+/// values for some variables: one contact side of solveBound's guided restarts.
+struct ContactSeed {
+  struct Guide {
+    int frame = -1;
+    int slice = -1;
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  };
+  std::vector<Guide> guides;
+  std::vector<std::pair<int, double>> values;  ///< (variable, start value)
+};
+
 class PathProblem {
  public:
   /// Builds the program. For kPath, `coarse` and `coarseX` (a P2 problem of the same
@@ -57,6 +69,17 @@ class PathProblem {
   int sliceSize(int t) const;
   /// Indices of the robot joint variables of every slice.
   std::vector<int> robotVariables() const;
+  /// The push-direction angle variable of skeleton step j (-1 when j pushes nothing).
+  int pushAngleVariable(int j) const;
+
+  /// Contact side k of n (see PathOptions::contactSides): for every impulse exchange held at
+  /// this level and every push, the striker or pusher pulled to the side of the object
+  /// opposite the k-th horizontal direction d, and a push's angle set to d. Empty when the
+  /// skeleton has neither at this level.
+  ContactSeed contactSeed(int k, int n) const;
+  /// Adds the guides of `seed` as costs of weight `weight` (m^-2): for a guided first solve
+  /// only; the variables and the other terms stay as they are.
+  void addGuides(const ContactSeed& seed, double weight);
 
  private:
   struct Impl;

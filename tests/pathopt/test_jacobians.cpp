@@ -43,6 +43,7 @@ std::vector<Case> cases() {
       {"throwLand", throwSpec, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}},
       {"hitFlying", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hit("ball", "ball2")}}},
       {"hitSlide", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hitSlide("ball", "ball2", "table")}}},
+      {"graspPush", two, {{grasp("gripper", "ball"), push("ball", "ball2", "table"), place("gripper", "ball", "table")}}},
       {"heldHit", two, {{grasp("gripper", "ball"), hit("ball", "ball2")}}},
   };
 }
@@ -95,8 +96,43 @@ TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
     for (size_t i = 0; i < pp.problem().terms().size(); ++i) groups.insert(pp.termGroup(i));
   }
   for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
-                        "inside", "above", "collision"})
+                        "inside", "above", "collision", "push"})
     EXPECT_TRUE(groups.count(g)) << g;
+}
+
+TEST(Features, ContactSideGuidesMatchFiniteDifferencesAndGoRoundTheObject) {
+  for (const char* name : {"hitSlideLand", "graspPush"}) {
+    Case c;
+    for (const Case& k : cases())
+      if (std::string(k.name) == name) c = k;
+    const Scene scene = armScene(c.spec);
+    PathOptions o;
+    PathProblem pp(scene, c.skeleton, BoundLevel::kSequence, o);
+    const int n = 4;
+    std::vector<Eigen::Vector3d> targets;
+    for (int k = 0; k < n; ++k) {
+      const ContactSeed seed = pp.contactSeed(k, n);
+      ASSERT_FALSE(seed.guides.empty()) << name;
+      targets.push_back(seed.guides.front().target);
+      PathProblem guided(scene, c.skeleton, BoundLevel::kSequence, o);
+      guided.addGuides(seed, 1e4);
+      EXPECT_EQ(guided.problem().numVariables(), pp.problem().numVariables());
+      EXPECT_EQ(guided.problem().terms().size(), pp.problem().terms().size() + seed.guides.size());
+      checkEveryTerm(guided, jitter(guided.initialGuess(), 0.05, 11 + k), std::string(name) + " guided");
+      if (std::string(name) == "graspPush") {
+        ASSERT_EQ(seed.values.size(), 1u);
+        EXPECT_EQ(seed.values.front().first, pp.pushAngleVariable(1));
+      }
+    }
+    // The four sides: towards the robot first, then +90, -90 and 180 degrees around ball2,
+    // all at the same distance from its centre (0.75, -0.25).
+    const Eigen::Vector3d centre(0.75, -0.25, 0.43);
+    for (int k = 0; k < n; ++k) EXPECT_NEAR((targets[k] - centre).norm(), (targets[0] - centre).norm(), 1e-9);
+    EXPECT_NEAR((targets[0] - centre).normalized().dot((targets[3] - centre).normalized()), -1.0, 1e-9);
+    EXPECT_NEAR((targets[1] - centre).normalized().dot((targets[2] - centre).normalized()), -1.0, 1e-9);
+    // Side 0 puts the striker beyond the ball, away from the robot at the origin.
+    EXPECT_GT((targets[0] - centre).head<2>().dot(centre.head<2>()), 0.0);
+  }
 }
 
 }  // namespace

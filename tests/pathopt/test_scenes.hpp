@@ -140,6 +140,12 @@ inline SkeletonStep hitSlide(const std::string& striker, const std::string& obje
            effect(Predicate::kDynOn, {support, object}, true)}};
 }
 
+inline SkeletonStep push(const std::string& pusher, const std::string& object,
+                         const std::string& support) {
+  return {"push", {pusher, object, support},
+          {effect(Predicate::kPush, {pusher, object, support}, true)}};
+}
+
 /// A one-slice touch without a switch: the flying object reaches the target.
 inline SkeletonStep land(const std::string& object, const std::string& target) {
   return {"land", {object, target}, {effect(Predicate::kTouch, {object, target})}};
