@@ -59,10 +59,49 @@ struct Node {
   bool dead = false;
   Mark mark[3] = {Mark::kUnknown, Mark::kUnknown, Mark::kUnknown};
   double cost[3] = {0, 0, 0};
+  /// Sum of the P1 costs along the path from the root: P1 costs only the node's own step,
+  /// so only the sum compares nodes of different depths (a throw step costs ~0 at P1,
+  /// a push ~5: ordered by own cost, throw subtrees starved every push for 100 s on p1).
+  double p1Path = 0;
   std::shared_ptr<BoundOutcome> outcome[3];
 };
 
 using Queue = std::set<std::pair<double, int>>;
+
+/// Serves its nodes alternately by cost and breadth first (symbolic cost, then age), as the
+/// original search took half of its P1 solves by symbolic cost. P1 bounds of dynamic steps
+/// (a throw, a flight, a strike by a flying tool) cost ~0, so cost order alone starves
+/// every shallow alternative: on RSS'18 p1, throw-the-hook subtrees kept the three-step
+/// push of the hook from P2 for the whole 100 s.
+class AlternatingQueue {
+ public:
+  void insert(double cost, double breadthKey, int id) {
+    erase(id);
+    keys_[id] = {cost, breadthKey};
+    byCost_.insert({cost, id});
+    byBreadth_.insert({breadthKey, id});
+  }
+  bool empty() const { return keys_.empty(); }
+  std::size_t size() const { return keys_.size(); }
+  int pop() {
+    const int id = (breadthTurn_ ? byBreadth_ : byCost_).begin()->second;
+    breadthTurn_ = !breadthTurn_;
+    erase(id);
+    return id;
+  }
+
+ private:
+  void erase(int id) {
+    auto it = keys_.find(id);
+    if (it == keys_.end()) return;
+    byCost_.erase({it->second.first, id});
+    byBreadth_.erase({it->second.second, id});
+    keys_.erase(it);
+  }
+  std::map<int, std::pair<double, double>> keys_;
+  Queue byCost_, byBreadth_;
+  bool breadthTurn_ = false;
+};
 
 class Search {
  public:
@@ -83,7 +122,7 @@ class Search {
     root.terminal = isGoal(task_.symbolic, root.state);
     nodes_.push_back(std::move(root));
     result_.stats.nodes = 1;
-    if (!nodes_[0].terminal) expandQueue_.insert({0.0, 0});
+    if (!nodes_[0].terminal) expandQueue_.insert(0.0, 0.0, 0);
 
     for (;;) {
       if (elapsed() >= opt_.timeLimit) {
@@ -102,8 +141,7 @@ class Search {
         level = pathopt::BoundLevel::kPose;
         while (static_cast<int>(liveCount(p1_)) < opt_.batchP1 && !expandQueue_.empty() &&
                result_.stats.nodes < opt_.maxNodes) {
-          int n = expandQueue_.begin()->second;
-          expandQueue_.erase(expandQueue_.begin());
+          int n = expandQueue_.pop();
           if (!nodes_[n].dead) expand(n);
         }
         batch = take(p1_, opt_.batchP1, 0);
@@ -133,13 +171,21 @@ class Search {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
-  static std::size_t liveCount(const Queue& q) { return q.size(); }
+  template <class Q>
+  static std::size_t liveCount(const Q& q) { return q.size(); }
 
-  std::vector<int> take(Queue& q, int count, int levelIndex) {
+  static int popFront(Queue& q) {
+    const int n = q.begin()->second;
+    q.erase(q.begin());
+    return n;
+  }
+  static int popFront(AlternatingQueue& q) { return q.pop(); }
+
+  template <class Q>
+  std::vector<int> take(Q& q, int count, int levelIndex) {
     std::vector<int> out;
     while (!q.empty() && static_cast<int>(out.size()) < count) {
-      int n = q.begin()->second;
-      q.erase(q.begin());
+      int n = popFront(q);
       if (nodes_[n].dead || nodes_[n].mark[levelIndex] != Mark::kUnknown) continue;
       out.push_back(n);
     }
@@ -198,9 +244,9 @@ class Search {
       child.symCost = parent.symCost + task_.stepCost[op];
       for (auto lit : parent.infeasible)
         if (!touches(op, lit)) child.infeasible.push_back(lit);
-      double priority = parent.cost[0] + child.symCost;
+      double priority = parent.p1Path + child.symCost;
       nodes_[n].children.push_back(child.id);
-      p1_.insert({priority, child.id});
+      p1_.insert(priority, breadthKey(child), child.id);
       nodes_.push_back(std::move(child));
       ++result_.stats.nodes;
     }
@@ -251,10 +297,11 @@ class Search {
     node.mark[li] = Mark::kFeasible;
     node.cost[li] = o.cost;
     node.outcome[li] = std::make_shared<BoundOutcome>(std::move(o));
-    const double priority = node.cost[li] + node.symCost;
+    if (li == 0) node.p1Path = (node.parent >= 0 ? nodes_[node.parent].p1Path : 0.0) + node.cost[0];
+    const double priority = (li == 0 ? node.p1Path : node.cost[li]) + node.symCost;
     if (li == 0) {
       if (node.terminal) p2_.insert({priority, n});
-      else expandQueue_.insert({priority, n});
+      else expandQueue_.insert(priority, breadthKey(node), n);
     } else if (li == 1) {
       p3_.insert({priority, n});
     } else {
@@ -340,7 +387,11 @@ class Search {
   std::vector<std::unique_ptr<BoundWorker>> workers_;
   std::vector<std::vector<int>> related_;
   std::vector<Node> nodes_;
-  Queue expandQueue_, p1_, p2_, p3_;
+  /// Breadth-first order: symbolic cost (ties go to the older node, the smaller id).
+  static double breadthKey(const Node& n) { return n.symCost; }
+
+  AlternatingQueue expandQueue_, p1_;
+  Queue p2_, p3_;
   SearchResult result_;
   std::chrono::steady_clock::time_point start_;
   double lastProgress_ = -1e9;

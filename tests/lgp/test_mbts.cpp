@@ -245,3 +245,61 @@ TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
 
 }  // namespace
 }  // namespace corvid::lgp
+
+namespace corvid::lgp {
+namespace {
+
+/// P1 of a node costs its own step: 0 for the three "spin" steps (like a throw or a flight,
+/// whose P1 is nearly free), 1 for the others; every bound is feasible unless the ball is
+/// grasped before the pull.
+class OwnStepEvaluator : public BoundEvaluator {
+ public:
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      BoundOutcome evaluate(const BoundJob& job) override {
+        const auto& steps = job.skeleton->steps;
+        BoundOutcome o;
+        bool pulled = false;
+        o.feasible = true;
+        for (const auto& s : steps) {
+          if (s.action == "pull") pulled = true;
+          if (s.action == "grasp" && s.args[1] == "ball" && !pulled) o.feasible = false;
+        }
+        const bool spin = steps.back().action.rfind("spin", 0) == 0;
+        o.cost = job.level == BoundLevel::kPose ? (spin ? 0.0 : 1.0) : static_cast<double>(steps.size());
+        o.status = o.feasible ? "converged" : "infeasible";
+        return o;
+      }
+    };
+    return std::make_unique<W>();
+  }
+};
+
+TEST(Mbts, NearlyFreeStepsDoNotStarveShallowAlternatives) {
+  LgpTask t = makeTask();
+  auto& g = t.symbolic;
+  for (const char* name : {"spinA", "spinB", "spinC"}) {
+    task::Operator o;
+    o.name = name;
+    g.operators.push_back(o);
+    pathopt::SkeletonStep s;
+    s.action = name;
+    t.steps.push_back(s);
+    t.relatedFrames.push_back({});
+    t.stepCost.push_back(0.1);
+  }
+  OwnStepEvaluator ev;
+  SearchOptions o = quietOptions();
+  o.maxDepth = 8;
+  o.maxNodes = 3000;
+  o.solutions = 1;
+  // 3^7 spin-only paths cost 0 at P1: in cost order alone the three-step pull (path cost 3)
+  // waits behind all of them and the node limit ends the search first.
+  SearchResult r = solveMbts(t, ev, o);
+  ASSERT_EQ(r.status, SearchStatus::kSolutions);
+  EXPECT_EQ(skeletonText(r.solutions[0].skeleton), "(grasp h tool) (pull tool ball) (grasp g ball)");
+  EXPECT_LT(r.stats.nodes, 1000);
+}
+
+}  // namespace
+}  // namespace corvid::lgp
