@@ -2,7 +2,8 @@
 # kinematics and Jacobians.
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(corvid_geometry
-  pose.cpp shape.cpp joint.cpp frame.cpp scene.cpp scene_state.cpp kinematic_switch.cpp)
+  pose.cpp shape.cpp joint.cpp frame.cpp scene.cpp scene_state.cpp kinematic_switch.cpp
+  kinematics_hessian.cpp)
 target_include_directories(corvid_geometry PUBLIC ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_geometry PUBLIC Eigen3::Eigen)
 

@@ -1,7 +1,8 @@
 # corvid_pathopt: the time-discretised path problem of a skeleton and its bounds P1-P3.
 add_library(corvid_pathopt
   skeleton.cpp path_options.cpp path_layout.cpp path_term.cpp features_motion.cpp
-  features_pose.cpp features_contact.cpp path_problem.cpp bound.cpp ompl_init.cpp)
+  features_pose.cpp features_contact.cpp features_curvature.cpp path_problem.cpp bound.cpp
+  ompl_init.cpp)
 target_include_directories(corvid_pathopt PUBLIC ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_pathopt PUBLIC corvid_optim corvid_geometry corvid_collision)
 # OMPL (RRTConnect for the optional collision-free P3 initialisation, ompl_init.cpp).

@@ -83,6 +83,8 @@ class JointHold : public PathTerm {
 class QuaternionNorm : public PathTerm {
  public:
   QuaternionNorm(PathContext& ctx, int t, int frame);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -96,6 +98,8 @@ class QuaternionNorm : public PathTerm {
 class RelativePoseHold : public PathTerm {
  public:
   RelativePoseHold(PathContext& ctx, int t, int child, int parent);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -107,6 +111,8 @@ class RelativePoseHold : public PathTerm {
 class PositionHold : public PathTerm {
  public:
   PositionHold(PathContext& ctx, int t, int frame);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -118,6 +124,8 @@ class PositionHold : public PathTerm {
 class RotationHold : public PathTerm {
  public:
   RotationHold(PathContext& ctx, int t, int frame);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -130,6 +138,8 @@ class RotationHold : public PathTerm {
 class WorldAcceleration : public PathTerm {
  public:
   WorldAcceleration(PathContext& ctx, int t, int frame, const Eigen::Vector3d& acceleration);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -144,6 +154,8 @@ class WorldAcceleration : public PathTerm {
 class PlanarAcceleration : public PathTerm {
  public:
   PlanarAcceleration(PathContext& ctx, int t, int frame, int support);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -176,6 +188,8 @@ class Distance : public PathTerm {
   /// rho, mapped by their Jacobians (second derivatives of the kinematics ignored).
   void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                     Eigen::Ref<Eigen::MatrixXd> H) const override;
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -188,6 +202,8 @@ class Distance : public PathTerm {
 class Inside : public PathTerm {
  public:
   Inside(PathContext& ctx, int t, int point, int object, double margin);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -200,6 +216,8 @@ class Inside : public PathTerm {
 class Above : public PathTerm {
  public:
   Above(PathContext& ctx, int t, int object, int support, double margin);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -259,6 +277,8 @@ class PushNormal : public PathTerm {
 class PushLine : public PathTerm {
  public:
   PushLine(PathContext& ctx, int t, int object, bool inequality);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;

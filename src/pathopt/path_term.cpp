@@ -116,6 +116,17 @@ void PathTerm::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& wei
   // Inactive inequalities (and satisfied equalities far from binding) carry multipliers at
   // the barrier's scale: their curvature is not worth an evaluation per column.
   if (weights.size() == 0 || weights.cwiseAbs().maxCoeff() < 1e-9) return;
+  if (analyticCurvature_ && addExactCurvature(x, weights, H)) return;
+  addNumericCurvature(x, weights, H);
+}
+
+bool PathTerm::addExactCurvature(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                 Eigen::Ref<Eigen::MatrixXd>) const {
+  return false;
+}
+
+void PathTerm::addNumericCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                                   Eigen::Ref<Eigen::MatrixXd> H) const {
   std::vector<int> cols = columns_;
   std::sort(cols.begin(), cols.end());
   cols.erase(std::unique(cols.begin(), cols.end()), cols.end());

@@ -76,6 +76,20 @@ class PathTerm : public optim::Term {
   virtual bool isLinear() const { return false; }
   void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                     Eigen::Ref<Eigen::MatrixXd> H) const override;
+  /// With the curvature enabled: true (default) takes the exact second derivatives where
+  /// the feature has them (addExactCurvature), the finite differences elsewhere; false
+  /// always differences.
+  void setAnalyticCurvature(bool on) { analyticCurvature_ = on; }
+  bool analyticCurvatureEnabled() const { return analyticCurvature_; }
+  /// The numeric curvature (forward differences of J^T w over the declared columns),
+  /// whatever the analytic setting; tests compare against it.
+  void addNumericCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                           Eigen::Ref<Eigen::MatrixXd> H) const;
+  /// Adds sum_r weights[r] * d2 value_r / dx2 exactly into H (variables().size() square,
+  /// symmetric). Returns false, H untouched, when the feature has no exact form at x (the
+  /// caller then differences). The base has none.
+  virtual bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                                 Eigen::Ref<Eigen::MatrixXd> H) const;
 
  protected:
   virtual void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> value,
@@ -96,6 +110,16 @@ class PathTerm : public optim::Term {
   /// Adds M (rows x numQ of slice k) into the jacobian at row0 and slice k's columns.
   void addBlock(Eigen::Ref<Eigen::MatrixXd> J, int row0, int k, const Eigen::MatrixXd& M) const;
   int colOffset(int k) const { return colOffset_[k]; }
+  int numSlices() const { return static_cast<int>(slices_.size()); }
+  /// The numQ x numQ diagonal block of window slice k in a local Hessian (k must not be a
+  /// prefix slice).
+  Eigen::Ref<Eigen::MatrixXd> block(Eigen::Ref<Eigen::MatrixXd>& H, int k) const {
+    return block(H, k, k);
+  }
+  /// The numQ(k) x numQ(l) block of window slices k (rows) and l (columns).
+  Eigen::Ref<Eigen::MatrixXd> block(Eigen::Ref<Eigen::MatrixXd>& H, int k, int l) const {
+    return H.block(colOffset_[k], colOffset_[l], ctx_.numQ(slices_[k]), ctx_.numQ(slices_[l]));
+  }
   int extraCol(int e) const { return extraCol_[e]; }
 
   PathContext& ctx_;
@@ -109,6 +133,7 @@ class PathTerm : public optim::Term {
   std::vector<int> extraCol_;
   std::vector<int> columns_;    // declared local columns (sorted unique when used)
   bool numericCurvature_ = false;
+  bool analyticCurvature_ = true;
 };
 
 }  // namespace corvid::pathopt::internal

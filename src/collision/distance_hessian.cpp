@@ -1,0 +1,104 @@
+#include "collision/distance_hessian.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "geometry/kinematics_hessian.hpp"
+
+namespace corvid::collision {
+
+namespace {
+
+/// Directions (shape coordinates) of the core feature that holds the core point `c`
+/// (world): none for a vertex, one for an edge, two for a face. False when the point is
+/// interior or the core is curved (cylinder) or a mesh.
+bool featureDirections(const geometry::Shape& sh, const Eigen::Matrix3d& R,
+                       const Eigen::Vector3d& pos, const Eigen::Vector3d& c,
+                       std::vector<Eigen::Vector3d>& dirs) {
+  dirs.clear();
+  const Eigen::Vector3d l = R.transpose() * (c - pos);
+  const Eigen::Vector3d h = sh.coreHalfExtents();
+  switch (sh.type) {
+    case geometry::ShapeType::kSphere:
+      return true;
+    case geometry::ShapeType::kCapsule:
+      if (std::abs(l.z()) < h.z() - 1e-9 * (1.0 + h.z())) dirs.push_back(Eigen::Vector3d::UnitZ());
+      return true;
+    case geometry::ShapeType::kSsBox:
+      for (int i = 0; i < 3; ++i)
+        if (std::abs(l[i]) < h[i] - 1e-9 * (1.0 + h[i])) dirs.push_back(Eigen::Vector3d::Unit(i));
+      return dirs.size() < 3;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
+                               const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H) {
+  if (r.coresOverlap) return WitnessCase::kUnsupported;
+  const geometry::Shape& sa = s.scene().frame(a).shape;
+  const geometry::Shape& sb = s.scene().frame(b).shape;
+  const Eigen::Vector3d& n = r.normal;
+  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
+  const double rho = (ca - cb).norm();
+  if (!(rho > 1e-9)) return WitnessCase::kUnsupported;
+  std::vector<Eigen::Vector3d> da, db;
+  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
+      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
+    return WitnessCase::kUnsupported;
+
+  WitnessCase kase = WitnessCase::kExact;
+  auto assemble = [&](Eigen::MatrixXd& M) {
+    M.resize(3, static_cast<int>(da.size() + db.size()));
+    int k = 0;
+    for (const auto& e : da) M.col(k++) = s.rotation(a) * e;
+    for (const auto& e : db) M.col(k++) = -(s.rotation(b) * e);
+  };
+  Eigen::MatrixXd M;
+  assemble(M);
+  // Parallel features: the witness set is a segment or a patch. Keep one side's feature
+  // (the higher-dimensional one) and treat the other witness as a fixed material point.
+  const bool degenerate =
+      M.cols() >= 3 || (M.cols() == 2 && (M.transpose() * M).determinant() < 1e-8);
+  if (degenerate) {
+    kase = WitnessCase::kPiece;
+    if (da.size() > db.size())
+      db.clear();
+    else
+      da.clear();
+    assemble(M);
+  }
+
+  const int nq = s.scene().numQ();
+  Eigen::MatrixXd Ja, Jb;
+  s.jacobianWorldPoint(a, ca, Ja);
+  s.jacobianWorldPoint(b, cb, Jb);
+  const Eigen::MatrixXd Jd = Ja - Jb;
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - n * n.transpose();
+  Eigen::MatrixXd Hd = Jd.transpose() * P * Jd / rho;
+  geometry::addPointHessian(s, a, ca, n, Hd);
+  geometry::addPointHessian(s, b, cb, -n, Hd);
+  if (M.cols() > 0) {
+    Eigen::MatrixXd G(M.cols(), nq), Je;
+    int k = 0;
+    for (const auto& e : da) {
+      s.jacobianVector(a, e, Je);
+      G.row(k) = rho * n.transpose() * Je + M.col(k).transpose() * Jd;
+      ++k;
+    }
+    for (const auto& e : db) {
+      s.jacobianVector(b, e, Je);
+      G.row(k) = -rho * n.transpose() * Je + M.col(k).transpose() * Jd;
+      ++k;
+    }
+    const Eigen::MatrixXd MtM = M.transpose() * M;
+    Hd -= G.transpose() * MtM.ldlt().solve(G) / rho;
+  }
+  H += w * Hd;
+  return kase;
+}
+
+}  // namespace corvid::collision

@@ -1,0 +1,224 @@
+// Exact constraint curvature (sum_r w_r d2 v_r / dx2) of the kinematic features, from the
+// second-order kinematics of geometry/kinematics_hessian.hpp and the distance Hessian of
+// collision/distance_hessian.hpp. Impulse and PushNormal have none (their contact normal's
+// first derivative is already a difference quotient): they keep the numeric curvature.
+#include <vector>
+
+#include "collision/distance_hessian.hpp"
+#include "collision/signed_distance.hpp"
+#include "geometry/kinematics_hessian.hpp"
+#include "pathopt/features.hpp"
+#include "pathopt/rotation_math.hpp"
+
+namespace corvid::pathopt::internal {
+
+namespace {
+
+using HRef = Eigen::Ref<Eigen::MatrixXd>;
+
+Eigen::Quaterniond basisQuat(int i) {
+  Eigen::Quaterniond e(0, 0, 0, 0);
+  if (i == 0)
+    e.w() = 1;
+  else
+    e.vec()[i - 1] = 1;
+  return e;
+}
+
+Eigen::Vector4d wxyz(const Eigen::Quaterniond& q) { return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()); }
+
+/// One factor of a quaternion product: the world quaternion of `frame` at window slice `k`,
+/// conjugated or not.
+struct QuatFactor {
+  int k, frame;
+  bool conj;
+  const geometry::SceneState* s;
+};
+
+/// The product with factor i replaced by the basis quaternion bi and factor j by bj
+/// (i, j = -1: unchanged).
+Eigen::Quaterniond product(const std::vector<QuatFactor>& f, int i, int bi, int j, int bj) {
+  Eigen::Quaterniond p = Eigen::Quaterniond::Identity();
+  for (int m = 0; m < static_cast<int>(f.size()); ++m) {
+    Eigen::Quaterniond q = m == i ? basisQuat(bi) : m == j ? basisQuat(bj) : f[m].s->pose(f[m].frame).rot;
+    if (f[m].conj) q = q.conjugate();
+    p = p * q;
+  }
+  return p;
+}
+
+}  // namespace
+
+/// Curvature of lam4 . (product of the factors), the product multilinear in the raw
+/// quaternions: each factor's own second derivative weighted by the partial gradient, plus
+/// the cross terms J_X^T B_XY J_Y of every pair. blk(k, l) is the local Hessian block of
+/// window slices k and l; factors of prefix slices (no variables) have active false.
+template <class Block>
+void addQuaternionProductCurvature(const std::vector<QuatFactor>& f, const std::vector<bool>& active,
+                                   const Eigen::Vector4d& lam4, Block blk) {
+  const int nf = static_cast<int>(f.size());
+  std::vector<Eigen::MatrixXd> Jq(nf);
+  for (int m = 0; m < nf; ++m) {
+    if (!active[f[m].k]) continue;
+    f[m].s->jacobianQuaternion(f[m].frame, Jq[m]);
+    Eigen::Vector4d g;
+    for (int i = 0; i < 4; ++i) g[i] = lam4.dot(wxyz(product(f, m, i, -1, 0)));
+    geometry::addQuaternionHessian(*f[m].s, f[m].frame, g, blk(f[m].k, f[m].k));
+  }
+  for (int m = 0; m < nf; ++m)
+    for (int l = m + 1; l < nf; ++l) {
+      if (!active[f[m].k] || !active[f[l].k]) continue;
+      Eigen::Matrix4d B;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) B(i, j) = lam4.dot(wxyz(product(f, m, i, l, j)));
+      const Eigen::MatrixXd C = Jq[m].transpose() * B * Jq[l];
+      blk(f[m].k, f[l].k) += C;
+      blk(f[l].k, f[m].k) += C.transpose();
+    }
+}
+
+bool QuaternionNorm::addExactCurvature(const Eigen::VectorXd&, const Eigen::VectorXd& w,
+                                       HRef H) const {
+  if (colOffset(0) < 0) return true;
+  for (int i = 0; i < 4; ++i) H(colOffset(0) + q0_ + i, colOffset(0) + q0_ + i) += 2.0 * w[0];
+  return true;
+}
+
+bool PositionHold::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                     HRef H) const {
+  const Eigen::Vector3d lam = w.head<3>();
+  for (int k = 0; k < 2; ++k) {
+    if (colOffset(k) < 0) continue;
+    const auto& s = st(k, x);
+    geometry::addPointHessian(s, frame_, s.position(frame_), k == 0 ? Eigen::Vector3d(-lam) : lam,
+                              block(H, k));
+  }
+  return true;
+}
+
+bool RotationHold::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                     HRef H) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const double sg = hemisphere(s0.pose(frame_).rot.conjugate() * s1.pose(frame_).rot);
+  const std::vector<QuatFactor> f = {{0, frame_, true, &s0}, {1, frame_, false, &s1}};
+  addQuaternionProductCurvature(f, {colOffset(0) >= 0, colOffset(1) >= 0},
+                                sg * Eigen::Vector4d(0, w[0], w[1], w[2]),
+                                [&](int k, int l) { return block(H, k, l); });
+  return true;
+}
+
+bool RelativePoseHold::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                         HRef H) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const Eigen::Vector3d lam = w.head<3>();
+  if (colOffset(0) >= 0) geometry::addRelativePositionHessian(s0, parent_, child_, -lam, block(H, 0));
+  if (colOffset(1) >= 0) geometry::addRelativePositionHessian(s1, parent_, child_, lam, block(H, 1));
+  const Eigen::Quaterniond A = s0.pose(child_).rot, B = s0.pose(parent_).rot;
+  const Eigen::Quaterniond C = s1.pose(parent_).rot, D = s1.pose(child_).rot;
+  const double sg = hemisphere(A.conjugate() * B * C.conjugate() * D);
+  const std::vector<QuatFactor> f = {
+      {0, child_, true, &s0}, {0, parent_, false, &s0}, {1, parent_, true, &s1}, {1, child_, false, &s1}};
+  addQuaternionProductCurvature(f, {colOffset(0) >= 0, colOffset(1) >= 0},
+                                sg * Eigen::Vector4d(0, w[3], w[4], w[5]),
+                                [&](int k, int l) { return block(H, k, l); });
+  return true;
+}
+
+bool WorldAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                          HRef H) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  for (int k = 0; k < 3; ++k) {
+    if (colOffset(k) < 0) continue;
+    const auto& s = st(k, x);
+    geometry::addPointHessian(s, frame_, s.position(frame_), c[k] * Eigen::Vector3d(w.head<3>()),
+                              block(H, k));
+  }
+  return true;
+}
+
+bool PlanarAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                           HRef H) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+  std::vector<Eigen::MatrixXd> Jp(3);
+  for (int k = 0; k < 3; ++k) {
+    const auto& s = st(k, x);
+    dv += c[k] * s.position(frame_);
+    if (colOffset(k) >= 0) s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp[k]);
+  }
+  // L = m . dv with m = R_support (w0, w1, 0), a vector fixed on the support at slice t.
+  const auto& s2 = st(2, x);
+  const Eigen::Vector3d local(w[0], w[1], 0);
+  const Eigen::Vector3d m = s2.rotation(support_) * local;
+  for (int k = 0; k < 3; ++k) {
+    if (colOffset(k) < 0) continue;
+    const auto& s = st(k, x);
+    geometry::addPointHessian(s, frame_, s.position(frame_), c[k] * m, block(H, k));
+  }
+  if (colOffset(2) < 0) return true;
+  geometry::addVectorHessian(s2, support_, local, dv, block(H, 2));
+  Eigen::MatrixXd Jm;
+  s2.jacobianVector(support_, local, Jm);
+  for (int k = 0; k < 3; ++k) {
+    if (colOffset(k) < 0) continue;
+    const Eigen::MatrixXd C = Jm.transpose() * (c[k] * Jp[k]);
+    block(H, 2, k) += C;
+    block(H, k, 2) += C.transpose();
+  }
+  return true;
+}
+
+bool Distance::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                 HRef H) const {
+  if (colOffset(0) < 0) return true;
+  const auto& s = st(0, x);
+  const collision::DistanceResult r = collision::frameDistance(s, a_, b_);
+  return collision::addDistanceHessian(s, a_, b_, r, sign_ * w[0], block(H, 0)) !=
+         collision::WitnessCase::kUnsupported;
+}
+
+bool Inside::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                               HRef H) const {
+  if (colOffset(0) < 0) return true;
+  const Eigen::Vector3d lam(w[0] - w[1], w[2] - w[3], w[4] - w[5]);
+  geometry::addRelativePositionHessian(st(0, x), object_, point_, lam, block(H, 0));
+  return true;
+}
+
+bool Above::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                              HRef H) const {
+  if (colOffset(0) < 0) return true;
+  const Eigen::Vector3d lam(w[0] - w[1], w[2] - w[3], 0);
+  geometry::addRelativePositionHessian(st(0, x), support_, object_, lam, block(H, 0));
+  return true;
+}
+
+bool PushLine::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                 HRef H) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  if (colOffset(1) < 0) return true;
+  const Eigen::Vector3d p0 = s0.position(y_), p1 = s1.position(y_), dp = p1 - p0;
+  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  // L = dp . m with m = w sg R_y axisLocal, fixed on Y at slice t.
+  const Eigen::Vector3d local = w[0] * (inequality_ ? -1.0 : 1.0) * axisLocal;
+  const Eigen::Vector3d m = s1.rotation(y_) * local;
+  geometry::addVectorHessian(s1, y_, local, dp, block(H, 1));
+  geometry::addPointHessian(s1, y_, p1, m, block(H, 1));
+  Eigen::MatrixXd Jm, J1, J0;
+  s1.jacobianVector(y_, local, Jm);
+  s1.jacobianPosition(y_, Eigen::Vector3d::Zero(), J1);
+  const Eigen::MatrixXd C11 = Jm.transpose() * J1;
+  block(H, 1) += C11 + C11.transpose();
+  if (colOffset(0) < 0) return true;
+  geometry::addPointHessian(s0, y_, p0, -m, block(H, 0));
+  s0.jacobianPosition(y_, Eigen::Vector3d::Zero(), J0);
+  const Eigen::MatrixXd C10 = -Jm.transpose() * J0;
+  block(H, 1, 0) += C10;
+  block(H, 0, 1) += C10.transpose();
+  return true;
+}
+
+}  // namespace corvid::pathopt::internal
