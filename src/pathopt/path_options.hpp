@@ -72,6 +72,10 @@ struct PathOptions {
   /// Ipopt, missing lambda * (second derivatives of the kinematics), tends to cycle next to
   /// a feasible point (measured in docs/pathopt.md).
   bool numericCurvature = true;
+  /// With numericCurvature: take the exact second derivatives where the feature has them
+  /// (kinematic features, distances with unique witness features; see docs/pathopt.md) and
+  /// the finite differences only elsewhere. false: finite differences everywhere.
+  bool analyticCurvature = true;
   /// P1 and P2: when a solve ends infeasible, solve again from up to this many perturbed
   /// starts (robot joints moved by N(0, restartNoise^2) rad, clipped to their limits; one
   /// generator seeded from `seed`), time permitting. Local solvers stop at infeasible

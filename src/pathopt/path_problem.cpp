@@ -46,6 +46,7 @@ struct PathProblem::Impl {
     }
     if (kind != TermKind::kCost && options.numericCurvature && !term->isLinear())
       term->enableNumericCurvature(true);
+    term->setAnalyticCurvature(options.analyticCurvature);
     problem.addTerm(term, kind);
     groups.push_back(term->group());
   }
