@@ -83,7 +83,7 @@ int run(int argc, char** argv) {
   args.option("phase-duration", &phaseDuration, "seconds per action phase", 0.01, 100);
   args.option("p1-time-limit", &levelLimit[0], "wall seconds per P1 solve", 0.01, 1e5);
   args.option("p2-time-limit", &levelLimit[1], "wall seconds per P2 solve", 0.01, 1e5);
-  args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (with its P2)", 0.01,
+  args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (it starts from its node's P2)", 0.01,
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("planner", &planner,
@@ -190,9 +190,13 @@ int run(int argc, char** argv) {
   auto onSolution = [&](const lgp::SearchResult& r, int k) {
     lgp::writeSolution(outDir, r, k);
     lgp::writeSummary(outDir, r, info, false);
-    if (!quiet)
-      std::fprintf(stderr, "solution %d at %.2fs: cost %.4g  %s\n", k + 1, r.solutions[k].time,
-                   r.solutions[k].cost, lgp::skeletonText(r.solutions[k].skeleton).c_str());
+    if (!quiet) {
+      const auto& s = r.solutions[k];
+      char cpu[48] = "";
+      if (s.cpuTime >= 0) std::snprintf(cpu, sizeof cpu, " (%.2f s CPU)", s.cpuTime);
+      std::fprintf(stderr, "solution %d at %.2fs%s: cost %.4g  %s\n", k + 1, s.time, cpu, s.cost,
+                   lgp::skeletonText(s.skeleton).c_str());
+    }
   };
   lgp::SearchResult result;
   int plannerExit = -1;
@@ -229,10 +233,12 @@ int run(int argc, char** argv) {
   }
   lgp::writeSummary(outDir, result, info, true);
 
-  std::printf("status %s, %zu solution(s), %lld nodes, bounds P1 %lld P2 %lld P3 %lld, %.2f s\n",
+  std::printf("status %s, %zu solution(s), %lld nodes, bounds P1 %lld P2 %lld P3 %lld, %.2f s",
               lgp::searchStatusName(result.status), result.solutions.size(), result.stats.nodes,
               result.stats.bounds[0], result.stats.bounds[1], result.stats.bounds[2],
               result.stats.elapsed);
+  if (result.stats.cpuSeconds >= 0) std::printf(" (%.2f s CPU)", result.stats.cpuSeconds);
+  std::printf("\n");
   for (int k : result.ranking()) {
     const auto& s = result.solutions[k];
     std::printf("  solution-%d  cost %-10.4g found at %6.2fs  %s\n", k + 1, s.cost, s.time,

@@ -5,6 +5,7 @@
 /// child processes, and turning outcomes into the records and solutions of a SearchResult.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,74 @@ void addBoundRecord(SearchResult& result, const BoundRecord& record);
 Solution makeSolution(int node, const std::vector<task::OperatorId>& operators,
                       const pathopt::Skeleton& sk, double symbolicCost, const double boundCost[3],
                       const BoundOutcome& p3, double time);
+
+/// User + system CPU seconds of this process and of its reaped children (bound processes).
+double processCpuSeconds();
+
+/// Seconds of the steady (monotonic) clock, shared by forked children: for deadlines.
+double steadySeconds();
+
+/// One unit of work of a BoundPool: a bound job that owns its inputs and, optionally, a
+/// chained job, the next level of the same skeleton, that the same worker runs right after
+/// the first when that is feasible, with the first outcome as `previous` (in memory, warm
+/// start included: a P3 starts from its own P2 also in a child process, without re-solving).
+struct PoolTask {
+  pathopt::Skeleton skeleton;
+  pathopt::BoundLevel level = pathopt::BoundLevel::kPose;
+  std::uint64_t seed = 0;
+  double timeLimit = 0;                          ///< seconds for the first job; 0 = none
+  std::shared_ptr<const BoundOutcome> previous;  ///< outcome one level lower, if any
+  bool chained = false;
+  pathopt::BoundLevel chainedLevel = pathopt::BoundLevel::kPath;
+  std::uint64_t chainedSeed = 0;
+  double chainedTimeLimit = 0;  ///< seconds for the chained job; 0 = none
+  /// steadySeconds() after which no job should run: both limits are clipped to it (a chained
+  /// job that would start after it ends at once as "time-limit"). 0 = none.
+  double deadline = 0;
+};
+
+/// Runs `task` on `worker` and calls `emit(0, first)` and, when chained and the first is
+/// feasible, `emit(1, chained)`. A worker's exception becomes an infeasible outcome with
+/// status "error: <what>".
+void runPoolTask(BoundWorker& worker, const PoolTask& task,
+                 const std::function<void(int, const BoundOutcome&)>& emit);
+
+/// A job queue without batch barriers: tasks start as soon as a slot is free (one slot per
+/// worker) and report each outcome as it arrives. In threads, one worker per running task;
+/// or in forked child processes (`processes`, call from a single-threaded parent), all
+/// copies of worker 0. Which slot runs a task never changes its outcomes, so a caller that
+/// merges outcomes in a fixed order stays deterministic.
+class BoundPool {
+ public:
+  struct Event {
+    int ticket = 0;
+    int stage = 0;       ///< 0: the task's job; 1: its chained job
+    BoundOutcome outcome;
+    double arrival = 0;  ///< steadySeconds() when the outcome reached the caller
+  };
+
+  /// Precondition: !workers.empty(); `workers` outlives the pool.
+  BoundPool(const std::vector<std::unique_ptr<BoundWorker>>& workers, bool processes);
+  ~BoundPool();  ///< stops: children are killed, threads joined
+  BoundPool(const BoundPool&) = delete;
+  BoundPool& operator=(const BoundPool&) = delete;
+
+  std::size_t slots() const;
+  /// Tasks started whose outcomes have not all been returned by wait().
+  std::size_t busy() const;
+  /// Starts `task` under `ticket`. Precondition: busy() < slots().
+  void start(int ticket, PoolTask task);
+  /// Waits up to `timeout` seconds (< 0: without limit) until at least one outcome is there
+  /// and returns all that are; returns at once when nothing runs.
+  std::vector<Event> wait(double timeout);
+  /// Ends every running task (children killed; threads finish their job and are joined);
+  /// outcomes not yet returned are dropped.
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// A well-mixed 64-bit hash step (splitmix64), for job seeds.
 std::uint64_t mixSeed(std::uint64_t x);

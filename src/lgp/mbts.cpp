@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <ostream>
 #include <set>
@@ -77,6 +78,8 @@ class Search {
 
   SearchResult run() {
     start_ = std::chrono::steady_clock::now();
+    startSteady_ = steadySeconds();
+    cpuAtStart_ = processCpuSeconds();
     Node root;
     root.state = initialState(task_.symbolic);
     root.mark[0] = Mark::kFeasible;
@@ -85,50 +88,167 @@ class Search {
     result_.stats.nodes = 1;
     if (!nodes_[0].terminal) expandQueue_.insert({0.0, 0});
 
+    BoundPool pool(workers_, opt_.processes);
     for (;;) {
       if (elapsed() >= opt_.timeLimit) {
         result_.status = SearchStatus::kTimeLimit;
         break;
       }
-      std::vector<int> batch;
-      pathopt::BoundLevel level;
-      if (!p3_.empty()) {
-        level = pathopt::BoundLevel::kPath;
-        batch = take(p3_, opt_.batchP3, 2);
-      } else if (!p2_.empty()) {
-        level = pathopt::BoundLevel::kSequence;
-        batch = take(p2_, opt_.batchP2, 1);
-      } else {
-        level = pathopt::BoundLevel::kPose;
-        while (static_cast<int>(liveCount(p1_)) < opt_.batchP1 && !expandQueue_.empty() &&
-               result_.stats.nodes < opt_.maxNodes) {
-          int n = expandQueue_.begin()->second;
-          expandQueue_.erase(expandQueue_.begin());
-          if (!nodes_[n].dead) expand(n);
-        }
-        batch = take(p1_, opt_.batchP1, 0);
+      if (lane_.nodes.empty()) formLane();
+      // Nothing runs and nothing is left to start: every outcome has arrived and merged.
+      if (lane_.nodes.empty() && waiting_.empty() && pool.busy() == 0) {
+        result_.status = result_.stats.nodes >= opt_.maxNodes ? SearchStatus::kNodeLimit
+                                                              : SearchStatus::kExhausted;
+        break;
       }
-      if (batch.empty()) {
-        if (p1_.empty() && p2_.empty() && p3_.empty()) {
-          result_.status = result_.stats.nodes >= opt_.maxNodes ? SearchStatus::kNodeLimit
-                                                                : SearchStatus::kExhausted;
+      // A free slot goes to the next terminal node's P2 (and P3) first, else to the lane.
+      while (pool.busy() < pool.slots()) {
+        if (!waiting_.empty())
+          startChain(pool);
+        else if (lane_.next < lane_.nodes.size())
+          startLaneJob(pool);
+        else
           break;
-        }
-        continue;
       }
-      evaluate(batch, level);
+      double timeout = std::max(0.0, opt_.timeLimit - elapsed());
+      if (opt_.progress) timeout = std::min(timeout, opt_.progressInterval);
+      for (auto& e : pool.wait(timeout)) receive(e);
+      if (!lane_.nodes.empty() && lane_.missing == 0 && lane_.next == lane_.nodes.size())
+        mergeLane();
       progress(false);
       if (static_cast<int>(result_.solutions.size()) >= opt_.solutions) {
         result_.status = SearchStatus::kSolutions;
         break;
       }
     }
+    pool.stop();
     result_.stats.elapsed = elapsed();
+    result_.stats.cpuSeconds = processCpuSeconds() - cpuAtStart_;
     progress(true);
     return std::move(result_);
   }
 
  private:
+  /// The jobs that steer the search, P1 of fresh nodes: one batch at a time, formed from the
+  /// state after the previous batch merged and merged in batch order. P2 and P3 outcomes
+  /// never change that state (terminal nodes have no children), so the lane's sequence is
+  /// the same whatever the timing.
+  struct Lane {
+    std::vector<int> nodes;
+    std::vector<pathopt::Skeleton> skeletons;
+    std::vector<BoundOutcome> outcomes;
+    std::vector<double> started, finished;
+    std::size_t next = 0;     ///< the next job to start
+    std::size_t missing = 0;  ///< started jobs whose outcome has not arrived
+  };
+  /// A terminal node's P2 with its P3 chained in the same worker; chains start in the order
+  /// their nodes passed P1 (`waiting_`).
+  struct Chain {
+    int node = 0;
+    pathopt::Skeleton skeleton;
+    double started = 0;
+    double p2Finished = 0;
+  };
+
+  /// Next P1 batch, expanding the best nodes until it is full. Leaves the lane empty when
+  /// there is nothing to evaluate.
+  void formLane() {
+    lane_ = Lane{};
+    while (static_cast<int>(liveCount(p1_)) < opt_.batchP1 && !expandQueue_.empty() &&
+           result_.stats.nodes < opt_.maxNodes) {
+      int n = expandQueue_.begin()->second;
+      expandQueue_.erase(expandQueue_.begin());
+      if (!nodes_[n].dead) expand(n);
+    }
+    lane_.nodes = take(p1_, opt_.batchP1, 0);
+    for (int n : lane_.nodes) lane_.skeletons.push_back(skeletonOf(n));
+    lane_.outcomes.assign(lane_.nodes.size(), BoundOutcome{});
+    lane_.started.assign(lane_.nodes.size(), 0);
+    lane_.finished.assign(lane_.nodes.size(), 0);
+  }
+
+  std::uint64_t jobSeed(int node, int li) const {
+    return mixSeed(opt_.seed ^
+                   mixSeed(static_cast<std::uint64_t>(node) * 4 + static_cast<std::uint64_t>(li)));
+  }
+
+  void startLaneJob(BoundPool& pool) {
+    const std::size_t i = lane_.next++;
+    PoolTask t;
+    t.skeleton = lane_.skeletons[i];
+    t.level = pathopt::BoundLevel::kPose;
+    t.seed = jobSeed(lane_.nodes[i], 0);
+    t.timeLimit = opt_.levelTimeLimit[0];
+    t.deadline = startSteady_ + opt_.timeLimit;
+    const int ticket = nextTicket_++;
+    laneIndex_[ticket] = i;
+    lane_.started[i] = elapsed();
+    ++lane_.missing;
+    pool.start(ticket, std::move(t));
+  }
+
+  void startChain(BoundPool& pool) {
+    const int n = waiting_.front();
+    waiting_.pop_front();
+    PoolTask t;
+    t.skeleton = skeletonOf(n);
+    t.level = pathopt::BoundLevel::kSequence;
+    t.seed = jobSeed(n, 1);
+    t.timeLimit = opt_.levelTimeLimit[1];
+    t.previous = nodes_[n].outcome[0];
+    t.deadline = startSteady_ + opt_.timeLimit;
+    t.chained = true;
+    t.chainedLevel = pathopt::BoundLevel::kPath;
+    t.chainedSeed = jobSeed(n, 2);
+    t.chainedTimeLimit = opt_.levelTimeLimit[2];
+    const int ticket = nextTicket_++;
+    Chain c;
+    c.node = n;
+    c.skeleton = t.skeleton;
+    c.started = elapsed();
+    chains_.emplace(ticket, std::move(c));
+    pool.start(ticket, std::move(t));
+  }
+
+  void receive(BoundPool::Event& e) {
+    const double finished = e.arrival - startSteady_;
+    // P2 and P3 outcomes change nothing the P1 lane depends on (terminal nodes have no
+    // children), so they merge at once: a solution counts as soon as its P3 ends.
+    auto chain = chains_.find(e.ticket);
+    if (chain != chains_.end()) {
+      if (static_cast<int>(result_.solutions.size()) >= opt_.solutions) return;
+      Chain& c = chain->second;
+      const bool p2 = e.stage == 0;
+      if (p2) c.p2Finished = finished;
+      merge(c.node, p2 ? 1 : 2, c.skeleton, e.outcome, p2 ? c.started : c.p2Finished, finished);
+      if (!p2 || !nodes_[c.node].outcome[1]) chains_.erase(chain);
+      return;
+    }
+    auto it = laneIndex_.find(e.ticket);
+    if (it == laneIndex_.end()) return;
+    lane_.outcomes[it->second] = std::move(e.outcome);
+    lane_.finished[it->second] = finished;
+    --lane_.missing;
+    laneIndex_.erase(it);
+  }
+
+  /// Merges the P1 batch in batch order; its terminal nodes that passed join the P2 queue,
+  /// cheapest first (P1 cost + symbolic cost), behind those of earlier batches.
+  void mergeLane() {
+    std::vector<std::pair<double, int>> terminals;
+    for (std::size_t i = 0; i < lane_.nodes.size(); ++i) {
+      const int n = lane_.nodes[i];
+      merge(n, 0, lane_.skeletons[i], lane_.outcomes[i], lane_.started[i], lane_.finished[i]);
+      const Node& node = nodes_[n];
+      if (node.terminal && node.mark[0] == Mark::kFeasible && !node.dead)
+        terminals.push_back({node.cost[0] + node.symCost, n});
+    }
+    std::stable_sort(terminals.begin(), terminals.end());
+    for (const auto& t : terminals) waiting_.push_back(t.second);
+    lane_ = Lane{};
+    laneIndex_.clear();
+  }
+
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
@@ -216,28 +336,11 @@ class Search {
     return s;
   }
 
-  void evaluate(const std::vector<int>& batch, pathopt::BoundLevel level) {
-    const int li = static_cast<int>(level) - 1;
-    std::vector<pathopt::Skeleton> skeletons;
-    std::vector<BoundOutcome> outcomes(batch.size());
-    std::vector<BoundJob> jobs(batch.size());
-    for (int n : batch) skeletons.push_back(skeletonOf(n));
-    double remaining = std::max(0.0, opt_.timeLimit - elapsed());
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      const Node& node = nodes_[batch[i]];
-      jobs[i].skeleton = &skeletons[i];
-      jobs[i].level = level;
-      jobs[i].seed = mixSeed(opt_.seed ^ mixSeed(static_cast<std::uint64_t>(node.id) * 4 + li));
-      jobs[i].previous = li > 0 && node.outcome[li - 1] ? node.outcome[li - 1].get() : nullptr;
-      jobs[i].timeLimit = remaining;
-      if (opt_.levelTimeLimit[li] > 0) jobs[i].timeLimit = std::min(remaining, opt_.levelTimeLimit[li]);
-    }
-    evaluateBoundJobs(workers_, jobs, outcomes, opt_.processes);
-    for (std::size_t i = 0; i < batch.size(); ++i) merge(batch[i], li, skeletons[i], outcomes[i]);
-  }
-
-  void merge(int n, int li, const pathopt::Skeleton& sk, BoundOutcome& o) {
-    const BoundRecord r = boundRecord(n, sk, li + 1, o, elapsed());
+  void merge(int n, int li, const pathopt::Skeleton& sk, BoundOutcome& o, double started,
+             double finished) {
+    BoundRecord r = boundRecord(n, sk, li + 1, o, elapsed());
+    r.started = started;
+    r.finished = finished;
     addBoundRecord(result_, r);
 
     Node& node = nodes_[n];
@@ -253,11 +356,8 @@ class Search {
     node.outcome[li] = std::make_shared<BoundOutcome>(std::move(o));
     const double priority = node.cost[li] + node.symCost;
     if (li == 0) {
-      if (node.terminal) p2_.insert({priority, n});
-      else expandQueue_.insert({priority, n});
-    } else if (li == 1) {
-      p3_.insert({priority, n});
-    } else {
+      if (!node.terminal) expandQueue_.insert({priority, n});
+    } else if (li == 2) {
       Solution s;
       s.node = n;
       s.time = r.time;
@@ -266,6 +366,7 @@ class Search {
       for (int k = 0; k < 3; ++k) s.boundCost[k] = node.cost[k];
       s.skeleton = skeletonOf(n, &s.operators);
       s.trajectory = node.outcome[2]->trajectory;
+      s.cpuTime = processCpuSeconds() - cpuAtStart_;
       result_.solutions.push_back(std::move(s));
       if (onSolution_) onSolution_(result_, static_cast<int>(result_.solutions.size()) - 1);
     }
@@ -340,9 +441,16 @@ class Search {
   std::vector<std::unique_ptr<BoundWorker>> workers_;
   std::vector<std::vector<int>> related_;
   std::vector<Node> nodes_;
-  Queue expandQueue_, p1_, p2_, p3_;
+  Queue expandQueue_, p1_;
+  Lane lane_;
+  std::map<int, std::size_t> laneIndex_;  ///< ticket -> lane job
+  std::deque<int> waiting_;               ///< terminal nodes waiting for P2, in order
+  std::map<int, Chain> chains_;           ///< running chains by ticket
+  int nextTicket_ = 0;
   SearchResult result_;
   std::chrono::steady_clock::time_point start_;
+  double startSteady_ = 0;
+  double cpuAtStart_ = 0;
   double lastProgress_ = -1e9;
 };
 

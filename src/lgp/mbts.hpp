@@ -7,10 +7,18 @@
 /// elsewhere in the subtree of the nearest ancestor that touched one of its frames (or the
 /// root). Anytime: collects solutions (P3-feasible terminal nodes) until N or the time limit.
 ///
-/// Determinism: bound jobs are formed in fixed-size batches from the queues, evaluated in
-/// parallel, and merged in batch order; job seeds derive from the search seed and node ids.
-/// Results are therefore the same for a given seed whatever the thread count, as long as the
-/// time limit does not cut the search.
+/// Scheduling and determinism: P1 jobs (the ones that steer the search) are formed in
+/// fixed-size batches from the queues, evaluated in parallel and merged in batch order. A
+/// terminal node that passes P1 joins a FIFO queue (within a batch, cheapest P1 first); a
+/// free slot goes to the next of them before the next P1 job: its P2 runs, and when feasible
+/// its P3 follows in the same worker, initialised from that P2 (also in a child process),
+/// while the other slots go on with P1 batches. P2/P3 outcomes never change which P1 jobs
+/// come next (terminal nodes have no children), so they are merged as soon as they arrive.
+/// Job seeds derive from the search seed and node ids. For a given seed, the P1 sequence,
+/// the order in which terminal nodes start P2, and every outcome are therefore the same
+/// whatever the thread count and timing, as long as the time limit or the solution count
+/// does not cut the search; the order of the records and solutions of different terminal
+/// nodes is the order in which their solves end.
 
 #include <cstdint>
 #include <functional>
@@ -31,12 +39,12 @@ struct SearchOptions {
   int threads = 0;             ///< 0 = all cores
   /// Run each bound job in a forked child process instead of a thread. Needed when the
   /// evaluator's solver is not thread-safe (Ipopt's MUMPS is not); the outcome travels back
-  /// through a pipe (warmStart does not, so a P3 job re-solves its own P2).
+  /// through a pipe. warmStart does not, but mbts runs a node's P3 in the child of its P2.
   bool processes = false;
   int maxDepth = 6;            ///< longest skeleton considered
   int batchP1 = 8;             ///< P1 jobs per round (independent of threads: determinism)
-  int batchP2 = 2;
-  int batchP3 = 2;
+  int batchP2 = 2;             ///< the skeleton stream's P2 batches (mbts queues P2 per node)
+  int batchP3 = 2;             ///< the skeleton stream's P3 batches (mbts chains P3 to P2)
   long long maxNodes = 2000000;
   bool generalise = true;      ///< the infeasibility generalisation of the original
   /// Wall seconds per bound solve at P1, P2, P3 (0 = only the search's remaining time).
@@ -58,11 +66,14 @@ struct BoundRecord {
   double seconds = 0;  ///< solve time
   double time = 0;     ///< wall seconds since the start of the search, at merge
   std::string status;
+  double started = -1;   ///< wall seconds since the start when the job started (-1: unknown)
+  double finished = -1;  ///< ... when its outcome arrived (before the merge; -1: unknown)
 };
 
 struct Solution {
   int node = 0;
   double time = 0;           ///< wall seconds since the start of the search
+  double cpuTime = -1;       ///< CPU seconds (search and bound processes) by then; -1: unknown
   double cost = 0;           ///< P3 cost
   double symbolicCost = 0;   ///< sum of step costs
   double boundCost[3] = {0, 0, 0};
@@ -87,6 +98,7 @@ struct SearchStats {
   double boundSeconds[3] = {0, 0, 0};
   long long generalisedPruned = 0;  ///< nodes cut by infeasibility literals
   double elapsed = 0;
+  double cpuSeconds = -1;  ///< user + system CPU of the search and its bound jobs; -1: unknown
 };
 
 struct SearchResult {

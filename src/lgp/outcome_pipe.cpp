@@ -1,12 +1,16 @@
 #include "lgp/outcome_pipe.hpp"
 
 #include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace corvid::lgp {
 
@@ -35,6 +39,28 @@ BoundOutcome outcomeFromText(const std::string& text) {
     o.trajectory = std::make_shared<Trajectory>(
         parseTrajectory(j.at("trajectory").get<std::string>(), "child process"));
   return o;
+}
+
+std::string frameText(const std::string& payload) {
+  return std::to_string(payload.size()) + "\n" + payload;
+}
+
+void takeFrames(std::string& buffer, std::vector<std::string>& payloads) {
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t eol = buffer.find('\n', at);
+    if (eol == std::string::npos) break;
+    std::size_t length = 0;
+    if (eol == at) throw std::runtime_error("empty frame header");
+    for (std::size_t i = at; i < eol; ++i) {
+      if (buffer[i] < '0' || buffer[i] > '9') throw std::runtime_error("bad frame header");
+      length = length * 10 + static_cast<std::size_t>(buffer[i] - '0');
+    }
+    if (buffer.size() - (eol + 1) < length) break;
+    payloads.push_back(buffer.substr(eol + 1, length));
+    at = eol + 1 + length;
+  }
+  buffer.erase(0, at);
 }
 
 namespace {
@@ -135,6 +161,128 @@ void evaluateInChildProcesses(BoundWorker& worker, const std::vector<BoundJob>& 
       running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
+}
+
+struct ChildProcesses::Child {
+  pid_t pid = -1;
+  int fd = -1;
+  int ticket = 0;
+  int stages = 1;
+  int received = 0;
+  bool chainExpected = true;  ///< stage 1 is owed only after a feasible stage 0
+  std::string buffer;
+};
+
+ChildProcesses::ChildProcesses() = default;
+
+ChildProcesses::~ChildProcesses() { killAll(); }
+
+std::size_t ChildProcesses::running() const { return children_.size(); }
+
+void ChildProcesses::start(int ticket, int stages, Body body) {
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    pending_.push_back({ticket, 0, failed(std::string("pipe: ") + std::strerror(errno))});
+    return;
+  }
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    for (const auto& c : children_) ::close(c->fd);
+    const int out = fds[1];
+    try {
+      body([out](int stage, const BoundOutcome& o) {
+        (void)stage;
+        writeAll(out, frameText(outcomeToText(o)));
+      });
+    } catch (const std::exception& e) {
+      writeAll(out, frameText(outcomeToText(failed(e.what()))));
+    }
+    ::close(out);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  if (pid < 0) {
+    ::close(fds[0]);
+    pending_.push_back({ticket, 0, failed(std::string("fork: ") + std::strerror(errno))});
+    return;
+  }
+  auto c = std::make_unique<Child>();
+  c->pid = pid;
+  c->fd = fds[0];
+  c->ticket = ticket;
+  c->stages = std::max(1, std::min(2, stages));
+  children_.push_back(std::move(c));
+}
+
+std::vector<ChildProcesses::Message> ChildProcesses::poll(double timeout) {
+  std::vector<Message> out;
+  out.swap(pending_);
+  if (children_.empty() || !out.empty()) timeout = 0;
+  std::vector<pollfd> fds;
+  for (const auto& c : children_) fds.push_back({c->fd, POLLIN, 0});
+  if (fds.empty()) return out;
+  const int ms = timeout < 0 ? -1 : static_cast<int>(std::ceil(timeout * 1e3));
+  if (::poll(fds.data(), fds.size(), ms) < 0) return out;
+  for (std::size_t i = children_.size(); i-- > 0;) {
+    if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+    Child& c = *children_[i];
+    char buf[65536];
+    const ssize_t n = ::read(c.fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    bool ended = n <= 0;
+    if (n > 0) {
+      c.buffer.append(buf, static_cast<std::size_t>(n));
+      std::vector<std::string> payloads;
+      try {
+        takeFrames(c.buffer, payloads);
+      } catch (const std::exception& e) {
+        out.push_back({c.ticket, c.received, failed(std::string("unreadable outcome: ") + e.what())});
+        c.received = c.stages;
+        ended = true;
+      }
+      for (const auto& p : payloads) {
+        if (c.received >= c.stages) break;
+        Message m{c.ticket, c.received, BoundOutcome{}};
+        try {
+          m.outcome = outcomeFromText(p);
+        } catch (const std::exception& e) {
+          m.outcome = failed(std::string("unreadable outcome: ") + e.what());
+        }
+        if (c.received == 0 && !m.outcome.feasible) c.chainExpected = false;
+        ++c.received;
+        out.push_back(std::move(m));
+      }
+    }
+    // Reaped as soon as it has sent what it owes, so that its CPU time counts at once.
+    const int owed = c.chainExpected ? c.stages : 1;
+    if (!ended && c.received < owed) continue;
+    if (n <= 0 || !ended) {
+      ::close(c.fd);
+      int status = 0;
+      ::waitpid(c.pid, &status, 0);
+      for (int s = c.received; s < owed; ++s)
+        out.push_back({c.ticket, s,
+                       failed("bound solve process ended abnormally (status " +
+                              std::to_string(status) + ")")});
+    } else {
+      ::kill(c.pid, SIGKILL);
+      ::close(c.fd);
+      ::waitpid(c.pid, nullptr, 0);
+    }
+    children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  return out;
+}
+
+void ChildProcesses::killAll() {
+  for (const auto& c : children_) ::kill(c->pid, SIGKILL);
+  for (const auto& c : children_) {
+    ::close(c->fd);
+    ::waitpid(c->pid, nullptr, 0);
+  }
+  children_.clear();
+  pending_.clear();
 }
 
 }  // namespace corvid::lgp

@@ -53,9 +53,10 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
                 {"boundSeconds", {s.boundSeconds[0], s.boundSeconds[1], s.boundSeconds[2]}},
                 {"generalisedPruned", s.generalisedPruned},
                 {"elapsed", s.elapsed}};
+  if (s.cpuSeconds >= 0) j["stats"]["cpuSeconds"] = s.cpuSeconds;
   json evals = json::array();
-  for (const auto& e : r.records)
-    evals.push_back({{"node", e.node},
+  for (const auto& e : r.records) {
+    json ev = {{"node", e.node},
                      {"skeleton", e.skeleton},
                      {"level", e.level},
                      {"feasible", e.feasible},
@@ -64,7 +65,11 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
                      {"iterations", e.iterations},
                      {"seconds", e.seconds},
                      {"time", e.time},
-                     {"status", e.status}});
+                     {"status", e.status}};
+    if (e.started >= 0) ev["started"] = e.started;
+    if (e.finished >= 0) ev["finished"] = e.finished;
+    evals.push_back(std::move(ev));
+  }
   j["evaluations"] = evals;
   json sols = json::array();
   for (std::size_t k = 0; k < r.solutions.size(); ++k) {
@@ -77,6 +82,7 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
                     {"boundCosts", {sol.boundCost[0], sol.boundCost[1], sol.boundCost[2]}},
                     {"skeleton", skeletonJson(sol.skeleton)},
                     {"plan", skeletonText(sol.skeleton)}});
+    if (sol.cpuTime >= 0) sols.back()["cpuTime"] = sol.cpuTime;
   }
   j["solutions"] = sols;
   json ranking = json::array();

@@ -1,4 +1,5 @@
 corvid_add_test(test_lgp_mbts SOURCES test_mbts.cpp LIBS corvid_lgp)
+corvid_add_test(test_lgp_bound_pool SOURCES test_bound_pool.cpp LIBS corvid_lgp)
 corvid_add_test(test_lgp_verify SOURCES test_verify.cpp LIBS corvid_lgp)
 corvid_add_test(test_lgp_results SOURCES test_results.cpp LIBS corvid_lgp)
 if(TARGET corvid_pddl)

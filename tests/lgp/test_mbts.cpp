@@ -2,10 +2,13 @@
 // infeasibility, ordering, N solutions, determinism across thread counts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <set>
+#include <thread>
 
 #include "lgp/mbts.hpp"
 
@@ -94,6 +97,50 @@ SearchOptions quietOptions() {
   o.maxDepth = 4;
   o.threads = 1;
   return o;
+}
+
+/// The records of one level, in merge order: "skeleton+cost" or "skeleton-" per line.
+std::string levelTrace(const SearchResult& r, int level, bool withStatus = false) {
+  std::string out;
+  for (const auto& rec : r.records)
+    if (rec.level == level)
+      out += rec.skeleton + (rec.feasible ? "+" : "-") + std::to_string(rec.cost) +
+             (withStatus ? " " + rec.status : "") + "\n";
+  return out;
+}
+
+std::string solutionTrace(const SearchResult& r) {
+  std::string out;
+  for (const auto& s : r.solutions) out += "S" + skeletonText(s.skeleton) + std::to_string(s.cost) + "\n";
+  return out;
+}
+
+/// One of the two is a prefix of the other: runs cut at different moments agree up to it.
+/// The lines of `text`, sorted: for levels whose records follow the clock.
+std::string sortedLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t eol = text.find('\n', at);
+    if (eol == std::string::npos) eol = text.size();
+    lines.push_back(text.substr(at, eol - at));
+    at = eol + 1;
+  }
+  std::sort(lines.begin(), lines.end());
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+/// P1 in merge order; P2, P3 and the solutions as sets.
+std::string searchTrace(const SearchResult& r, bool withStatus = false) {
+  return levelTrace(r, 1, withStatus) + "--\n" + sortedLines(levelTrace(r, 2, withStatus)) +
+         "--\n" + sortedLines(levelTrace(r, 3, withStatus)) + "--\n" +
+         sortedLines(solutionTrace(r));
+}
+
+bool prefixConsistent(const std::string& a, const std::string& b) {
+  return a.size() <= b.size() ? b.compare(0, a.size(), a) == 0 : a.compare(0, b.size(), b) == 0;
 }
 
 TEST(Mbts, FindsThePullSkeletonFirst) {
@@ -185,32 +232,32 @@ TEST(Mbts, ExhaustsTheDepthLimitedTree) {
 
 TEST(Mbts, DeterministicAcrossThreadCounts) {
   LgpTask t = makeTask();
-  std::vector<std::string> runs;
+  // Exhausting the tree: the same P1 sequence, and the same P2/P3 outcomes and solutions.
+  std::vector<std::string> full;
+  // Stopping at 2 solutions: the P1 sequences agree up to where the runs were cut.
+  std::vector<SearchResult> cut;
   for (int threads : {1, 2, 4}) {
-    TableEvaluator ev;
     SearchOptions o = quietOptions();
-    o.solutions = 4;
     o.threads = threads;
     o.seed = 7;
-    SearchResult r = solveMbts(t, ev, o);
-    std::string trace;
-    for (const auto& rec : r.records)
-      trace += std::to_string(rec.level) + rec.skeleton + (rec.feasible ? "+" : "-") +
-               std::to_string(rec.cost) + "\n";
-    for (const auto& s : r.solutions) trace += "S" + skeletonText(s.skeleton) + std::to_string(s.cost);
-    runs.push_back(trace);
+    o.solutions = 1000;
+    SearchResult r = solveMbts(t, TableEvaluator(), o);
+    EXPECT_EQ(r.status, SearchStatus::kExhausted);
+    full.push_back(searchTrace(r));
+    o.solutions = 2;
+    cut.push_back(solveMbts(t, TableEvaluator(), o));
+    EXPECT_EQ(cut.back().solutions.size(), 2u);
   }
-  EXPECT_EQ(runs[0], runs[1]);
-  EXPECT_EQ(runs[0], runs[2]);
+  EXPECT_EQ(full[0], full[1]);
+  EXPECT_EQ(full[0], full[2]);
+  for (std::size_t k = 1; k < cut.size(); ++k)
+    EXPECT_TRUE(prefixConsistent(levelTrace(cut[0], 1), levelTrace(cut[k], 1)));
 
-  TableEvaluator ev;
   SearchOptions o = quietOptions();
-  o.solutions = 4;
+  o.solutions = 1000;
   o.seed = 8;
-  SearchResult other = solveMbts(t, ev, o);
-  std::string trace;
-  for (const auto& s : other.solutions) trace += "S" + skeletonText(s.skeleton) + std::to_string(s.cost);
-  EXPECT_EQ(runs[0].find(trace), std::string::npos) << "the seed reaches the evaluator";
+  SearchResult other = solveMbts(t, TableEvaluator(), o);
+  EXPECT_NE(full[0], searchTrace(other)) << "the seed reaches the evaluator";
 }
 
 TEST(Mbts, ChildProcessesGiveTheSameSearchAsThreads) {
@@ -219,18 +266,100 @@ TEST(Mbts, ChildProcessesGiveTheSameSearchAsThreads) {
   for (bool processes : {false, true}) {
     TableEvaluator ev;
     SearchOptions o = quietOptions();
-    o.solutions = 3;
+    o.solutions = 1000;
     o.threads = 2;
     o.processes = processes;
     SearchResult r = solveMbts(t, ev, o);
-    std::string trace;
-    for (const auto& rec : r.records)
-      trace += std::to_string(rec.level) + rec.skeleton + (rec.feasible ? "+" : "-") +
-               std::to_string(rec.cost) + rec.status + "\n";
-    runs.push_back(trace);
-    EXPECT_EQ(r.solutions.size(), 3u);
+    runs.push_back(searchTrace(r, true));
+    EXPECT_EQ(r.solutions.size(), 4u);
   }
   EXPECT_EQ(runs[0], runs[1]);
+}
+
+/// P2 hands a token (its own cost) to P3 as warmStart; P3 is feasible only with the token of
+/// the P2 that the search recorded for the node, and its cost carries the token. A P3 that
+/// re-solved its P2, or got none (as through a pipe), is infeasible.
+class WarmStartEvaluator : public BoundEvaluator {
+ public:
+  explicit WarmStartEvaluator(double slowPathSeconds = 0, std::string slowSkeleton = "")
+      : slowPathSeconds_(slowPathSeconds), slowSkeleton_(std::move(slowSkeleton)) {}
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      double slow;
+      std::string slowSkeleton;
+      W(double s, std::string k) : slow(s), slowSkeleton(std::move(k)) {}
+      BoundOutcome evaluate(const BoundJob& job) override {
+        BoundOutcome o = TableEvaluator().makeWorker()->evaluate(job);
+        if (job.level == BoundLevel::kSequence && o.feasible)
+          o.warmStart = std::make_shared<const double>(o.cost);
+        if (job.level == BoundLevel::kPath) {
+          if (slow > 0 && skeletonText(*job.skeleton) == slowSkeleton)
+            std::this_thread::sleep_for(std::chrono::duration<double>(slow));
+          const double* token = job.previous && job.previous->warmStart
+                                    ? static_cast<const double*>(job.previous->warmStart.get())
+                                    : nullptr;
+          o.feasible = token != nullptr && *token == job.previous->cost;
+          o.cost = token ? *token + 1000 : -1;
+          o.status = token ? "converged" : "no warm start";
+        }
+        return o;
+      }
+    };
+    return std::make_unique<W>(slowPathSeconds_, slowSkeleton_);
+  }
+
+ private:
+  double slowPathSeconds_;
+  std::string slowSkeleton_;
+};
+
+TEST(Mbts, PathBoundStartsFromItsOwnP2AlsoInChildProcesses) {
+  LgpTask t = makeTask();
+  for (bool processes : {false, true}) {
+    SearchOptions o = quietOptions();
+    o.solutions = 1000;
+    o.threads = 2;
+    o.processes = processes;
+    SearchResult r = solveMbts(t, WarmStartEvaluator(), o);
+    ASSERT_EQ(r.solutions.size(), 4u) << "processes " << processes;
+    for (const auto& s : r.solutions) EXPECT_DOUBLE_EQ(s.cost, s.boundCost[1] + 1000);
+    for (const auto& rec : r.records) {
+      if (rec.level == 3) {
+        EXPECT_EQ(rec.status, "converged") << rec.skeleton;
+      }
+    }
+  }
+}
+
+TEST(Mbts, SlowPathBoundHoldsOneSlotAndBacksNothingUp) {
+  LgpTask t = makeTask();
+  const std::string first = "(grasp h tool) (pull tool ball) (grasp g ball)";
+  std::vector<std::string> traces;
+  for (int threads : {1, 2}) {
+    SearchOptions o = quietOptions();
+    o.solutions = 1000;
+    o.threads = threads;
+    SearchResult r = solveMbts(t, WarmStartEvaluator(0.5, first), o);
+    ASSERT_EQ(r.solutions.size(), 4u);
+    traces.push_back(searchTrace(r));
+    if (threads < 2) {
+      EXPECT_EQ(skeletonText(r.solutions[0].skeleton), first) << "its P2 is the first";
+      continue;
+    }
+    // The slow P3 held one slot; the other went on with the P1 batches and the other nodes'
+    // P2/P3, which all ended before it, and so did their solutions.
+    double slowEnd = -1;
+    for (const auto& rec : r.records)
+      if (rec.level == 3 && rec.skeleton == first) slowEnd = rec.finished;
+    ASSERT_GT(slowEnd, 0);
+    for (const auto& rec : r.records) {
+      if (rec.skeleton != first) {
+        EXPECT_LT(rec.finished, slowEnd) << rec.skeleton;
+      }
+    }
+    EXPECT_EQ(skeletonText(r.solutions.back().skeleton), first);
+  }
+  EXPECT_EQ(traces[0], traces[1]);
 }
 
 TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
