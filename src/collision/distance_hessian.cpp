@@ -37,7 +37,8 @@ bool featureDirections(const geometry::Shape& sh, const Eigen::Matrix3d& R,
 }  // namespace
 
 WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
-                               const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H) {
+                               const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H,
+                               bool addPiece) {
   if (r.coresOverlap) return WitnessCase::kUnsupported;
   const geometry::Shape& sa = s.scene().frame(a).shape;
   const geometry::Shape& sb = s.scene().frame(b).shape;
@@ -65,6 +66,7 @@ WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
       M.cols() >= 3 || (M.cols() == 2 && (M.transpose() * M).determinant() < 1e-8);
   if (degenerate) {
     kase = WitnessCase::kPiece;
+    if (!addPiece) return kase;
     if (da.size() > db.size())
       db.clear();
     else

@@ -32,8 +32,10 @@ enum class WitnessCase {
 
 /// H += w * d2 (signed distance of frames a, b) / dq2 (H: scene.numQ() square). `r` must
 /// be frameDistance(s, a, b) at the state. Returns kUnsupported (H untouched) where no
-/// exact form is available; the caller then needs another curvature.
+/// exact form is available; the caller then needs another curvature. With
+/// `addPiece` false a kPiece case is only reported (H untouched).
 WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
-                               const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H);
+                               const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H,
+                               bool addPiece = true);
 
 }  // namespace corvid::collision

@@ -175,8 +175,11 @@ bool Distance::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd
   if (colOffset(0) < 0) return true;
   const auto& s = st(0, x);
   const collision::DistanceResult r = collision::frameDistance(s, a_, b_);
-  return collision::addDistanceHessian(s, a_, b_, r, sign_ * w[0], block(H, 0)) !=
-         collision::WitnessCase::kUnsupported;
+  // Parallel faces or edges (a box resting flat, a capsule along a face) make the distance
+  // the minimum of smooth pieces, which has no Hessian there: such pairs keep the
+  // differences (which see the kink as large curvature) instead of one piece's Hessian.
+  return collision::addDistanceHessian(s, a_, b_, r, sign_ * w[0], block(H, 0), false) ==
+         collision::WitnessCase::kExact;
 }
 
 bool Inside::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
