@@ -273,12 +273,14 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   // Interpenetration between frames that are not grippers (their frames are grasp centres)
   // nor robot links (the path optimiser's collision terms cover them, with its exclusions),
   // not in a commanded contact at that slice, and not overlapping by design (already at the
-  // first slice, e.g. a hook's tip fixed into its stick, a bucket set into the table).
+  // first slice by more than a millimetre, e.g. a hook's tip fixed 1 cm into its stick, a
+  // bucket set into the table; resting contacts start at distance ~0 and stay checked).
+  const double designOverlap = 1e-3;
   std::set<std::pair<std::size_t, std::size_t>> byDesign;
   for (std::size_t i = 0; i < t.frames.size(); ++i)
     for (std::size_t j = i + 1; j < t.frames.size() && t.slices > 0; ++j)
       if (frameSignedDistance(t.frames[i], t.frames[i].poses[0], t.frames[j],
-                              t.frames[j].poses[0]) < -tol.penetration)
+                              t.frames[j].poses[0]) < -designOverlap)
         byDesign.insert({i, j});
   for (int s = 0; s < t.slices; ++s) {
     for (std::size_t i = 0; i < t.frames.size(); ++i) {
