@@ -121,6 +121,8 @@ double clipToDeadline(double limit, double deadline) {
 
 }  // namespace
 
+const char* const kNotStartedStatus = "not started: the search's time limit came first";
+
 void runPoolTask(BoundWorker& worker, const PoolTask& task,
                  const std::function<void(int, const BoundOutcome&)>& emit) {
   BoundJob first;
@@ -134,7 +136,7 @@ void runPoolTask(BoundWorker& worker, const PoolTask& task,
   if (!task.chained || !o.feasible) return;
   if (task.deadline > 0 && steadySeconds() >= task.deadline) {
     BoundOutcome late;
-    late.status = "time-limit: the search ended before this bound started";
+    late.status = kNotStartedStatus;
     emit(1, late);
     return;
   }

@@ -58,12 +58,15 @@ struct PoolTask {
   std::uint64_t chainedSeed = 0;
   double chainedTimeLimit = 0;  ///< seconds for the chained job; 0 = none
   /// steadySeconds() after which no job should run: both limits are clipped to it (a chained
-  /// job that would start after it ends at once as "time-limit"). 0 = none.
+  /// job that would start after it is not run: kNotStartedStatus). 0 = none.
   double deadline = 0;
 };
 
+/// Status of a chained job that did not start because its task's deadline had passed.
+extern const char* const kNotStartedStatus;
+
 /// Runs `task` on `worker` and calls `emit(0, first)` and, when chained and the first is
-/// feasible, `emit(1, chained)`. A worker's exception becomes an infeasible outcome with
+/// feasible, `emit(1, chained)` (infeasible, status kNotStartedStatus, after the deadline). A worker's exception becomes an infeasible outcome with
 /// status "error: <what>".
 void runPoolTask(BoundWorker& worker, const PoolTask& task,
                  const std::function<void(int, const BoundOutcome&)>& emit);

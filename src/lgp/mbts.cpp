@@ -219,6 +219,7 @@ class Search {
       if (static_cast<int>(result_.solutions.size()) >= opt_.solutions) return;
       Chain& c = chain->second;
       const bool p2 = e.stage == 0;
+      if (!p2 && e.outcome.status == kNotStartedStatus) return;  // the search is ending
       if (p2) c.p2Finished = finished;
       merge(c.node, p2 ? 1 : 2, c.skeleton, e.outcome, p2 ? c.started : c.p2Finished, finished);
       if (!p2 || !nodes_[c.node].outcome[1]) chains_.erase(chain);

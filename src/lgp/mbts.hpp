@@ -43,8 +43,6 @@ struct SearchOptions {
   bool processes = false;
   int maxDepth = 6;            ///< longest skeleton considered
   int batchP1 = 8;             ///< P1 jobs per round (independent of threads: determinism)
-  int batchP2 = 2;             ///< the skeleton stream's P2 batches (mbts queues P2 per node)
-  int batchP3 = 2;             ///< the skeleton stream's P3 batches (mbts chains P3 to P2)
   long long maxNodes = 2000000;
   bool generalise = true;      ///< the infeasibility generalisation of the original
   /// Wall seconds per bound solve at P1, P2, P3 (0 = only the search's remaining time).

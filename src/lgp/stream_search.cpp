@@ -152,9 +152,12 @@ class StreamSearch {
     std::shared_ptr<BoundOutcome> p2;
   };
 
-  void forbid(const Candidate& c, std::size_t length, std::string verdict) {
+  /// Records the verdict on c's planner call and, with `toStream`, forbids c's first
+  /// `length` steps in the stream.
+  void forbid(const Candidate& c, std::size_t length, std::string verdict,
+              bool toStream = true) {
     Ops prefix(c.ops.begin(), c.ops.begin() + static_cast<std::ptrdiff_t>(length));
-    stream_.forbidPrefix(prefix);
+    if (toStream) stream_.forbidPrefix(prefix);
     PlannerCall& pc = result_.plannerCalls[c.call];
     pc.verdict = std::move(verdict);
     pc.forbidden = skeletonText(skeletonOf(prefix));
@@ -232,25 +235,6 @@ class StreamSearch {
     }
   }
 
-  /// Level li (1 = P2, 2 = P3) on the whole skeletons of `batch`, in parallel; outcomes[i]
-  /// belongs to batch[i].
-  void solveLevel(const std::vector<Candidate*>& batch, int li,
-                  std::vector<BoundOutcome>& outcomes) {
-    std::vector<BoundJob> jobs(batch.size());
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      const Candidate& c = *batch[i];
-      jobs[i].skeleton = &c.sk;
-      jobs[i].level = static_cast<pathopt::BoundLevel>(li + 1);
-      jobs[i].seed = seedOf(c.ops, li);
-      jobs[i].previous = li == 1 ? c.prefixes.back()->p1.get() : c.p2.get();
-      jobs[i].timeLimit = jobTimeLimit(li);
-    }
-    evaluateBoundJobs(workers_, jobs, outcomes, opt_.processes);
-    for (std::size_t i = 0; i < batch.size(); ++i)
-      addBoundRecord(result_.search, boundRecord(batch[i]->prefixes.back()->id, batch[i]->sk,
-                                                 li + 1, outcomes[i], elapsed()));
-  }
-
   /// Orders candidates by the last bound's cost plus the symbolic cost (stable: ties keep
   /// the planner's order).
   static void orderBy(std::vector<Candidate*>& cs,
@@ -276,60 +260,75 @@ class StreamSearch {
       else
         level.push_back(&c);
     }
-    // As mbts: a P3 batch whenever a skeleton waits for P3, else a P2 batch.
+    // As mbts: each skeleton's P2, with its P3 chained in the same worker (initialised from
+    // that P2), cheapest P1 first on every free slot; outcomes are recorded as they arrive.
+    // The prefixes to forbid are handed to the stream at the end, in candidate order, so
+    // that the planner's next call does not depend on which solve ended first.
     orderBy(level, [](const Candidate& c) { return c.prefixes.back()->p1->cost; });
-    std::vector<Candidate*> p3;
-    std::size_t nextP2 = 0;
-    std::vector<BoundOutcome> outcomes;
     SearchResult& r = result_.search;
-    while (!p3.empty() || nextP2 < level.size()) {
-      std::vector<Candidate*> waiting(level.begin() + static_cast<std::ptrdiff_t>(nextP2),
-                                      level.end());
-      waiting.insert(waiting.end(), p3.begin(), p3.end());
-      if (static_cast<int>(r.solutions.size()) >= opt_.solutions) {
-        leave(waiting, "search ended first");
-        return;
+    std::vector<std::pair<std::size_t, std::string>> verdicts(level.size(), {0, std::string()});
+    BoundPool pool(workers_, opt_.processes);
+    std::map<int, std::size_t> running;  // ticket -> index into level
+    std::size_t next = 0;
+    std::string cut;
+    for (;;) {
+      if (static_cast<int>(r.solutions.size()) >= opt_.solutions) cut = "search ended first";
+      else if (elapsed() >= opt_.timeLimit) cut = "time limit";
+      if (!cut.empty()) break;
+      while (next < level.size() && pool.busy() < pool.slots()) {
+        const Candidate& c = *level[next];
+        PoolTask t;
+        t.skeleton = c.sk;
+        t.level = pathopt::BoundLevel::kSequence;
+        t.seed = seedOf(c.ops, 1);
+        t.timeLimit = opt_.levelTimeLimit[1];
+        t.previous = c.prefixes.back()->p1;
+        t.deadline = steadySeconds() + std::max(0.0, opt_.timeLimit - elapsed());
+        t.chained = true;
+        t.chainedLevel = pathopt::BoundLevel::kPath;
+        t.chainedSeed = seedOf(c.ops, 2);
+        t.chainedTimeLimit = opt_.levelTimeLimit[2];
+        running[static_cast<int>(next)] = next;
+        pool.start(static_cast<int>(next), std::move(t));
+        ++next;
       }
-      if (elapsed() >= opt_.timeLimit) {
-        leave(waiting, "time limit");
-        return;
-      }
-      if (p3.empty()) {
-        const std::size_t end =
-            std::min(level.size(), nextP2 + static_cast<std::size_t>(std::max(1, opt_.batchP2)));
-        std::vector<Candidate*> batch(level.begin() + static_cast<std::ptrdiff_t>(nextP2),
-                                      level.begin() + static_cast<std::ptrdiff_t>(end));
-        nextP2 = end;
-        solveLevel(batch, 1, outcomes);
-        for (std::size_t i = 0; i < batch.size(); ++i) {
-          if (!outcomes[i].feasible) {
-            forbid(*batch[i], batch[i]->ops.size(), "P2 infeasible");
-            continue;
+      if (pool.busy() == 0) break;
+      for (auto& e : pool.wait(std::max(0.0, opt_.timeLimit - elapsed()))) {
+        const std::size_t i = running.at(e.ticket);
+        Candidate& c = *level[i];
+        if (e.stage == 1 && e.outcome.status == kNotStartedStatus) continue;
+        if (e.stage == 1 && static_cast<int>(r.solutions.size()) >= opt_.solutions) continue;
+        addBoundRecord(r, boundRecord(c.prefixes.back()->id, c.sk, e.stage + 2, e.outcome,
+                                      elapsed()));
+        if (e.stage == 0) {
+          if (!e.outcome.feasible) {
+            verdicts[i] = {c.ops.size(), "P2 infeasible"};
+            running.erase(e.ticket);
+          } else {
+            c.p2 = std::make_shared<BoundOutcome>(std::move(e.outcome));
           }
-          batch[i]->p2 = std::make_shared<BoundOutcome>(std::move(outcomes[i]));
-          p3.push_back(batch[i]);
-        }
-        orderBy(p3, [](const Candidate& c) { return c.p2->cost; });
-        continue;
-      }
-      const std::size_t n =
-          std::min(p3.size(), static_cast<std::size_t>(std::max(1, opt_.batchP3)));
-      std::vector<Candidate*> batch(p3.begin(), p3.begin() + static_cast<std::ptrdiff_t>(n));
-      p3.erase(p3.begin(), p3.begin() + static_cast<std::ptrdiff_t>(n));
-      solveLevel(batch, 2, outcomes);
-      for (std::size_t i = 0; i < n; ++i) {
-        Candidate& c = *batch[i];
-        if (!outcomes[i].feasible) {
-          forbid(c, c.ops.size(), "P3 infeasible");
           continue;
         }
-        const double costs[3] = {c.prefixes.back()->p1->cost, c.p2->cost, outcomes[i].cost};
+        running.erase(e.ticket);
+        if (!e.outcome.feasible) {
+          verdicts[i] = {c.ops.size(), "P3 infeasible"};
+          continue;
+        }
+        const double costs[3] = {c.prefixes.back()->p1->cost, c.p2->cost, e.outcome.cost};
         r.solutions.push_back(makeSolution(c.prefixes.back()->id, c.ops, c.sk, c.symCost, costs,
-                                           outcomes[i], elapsed()));
+                                           e.outcome, elapsed()));
         const int index = static_cast<int>(r.solutions.size());
-        forbid(c, c.ops.size(), "solution " + std::to_string(index));
+        verdicts[i] = {c.ops.size(), "solution " + std::to_string(index)};
+        forbid(c, c.ops.size(), verdicts[i].second, false);
         if (onSolution_) onSolution_(result_, index - 1);
       }
+    }
+    pool.stop();
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      if (verdicts[i].first > 0)
+        forbid(*level[i], verdicts[i].first, verdicts[i].second);
+      else
+        leave({level[i]}, cut.empty() ? "time limit" : cut);
     }
   }
 

@@ -13,19 +13,23 @@
 ///   infeasible prefix no longer prefixes are solved;
 /// - the shortest P1-infeasible prefix is forbidden (SkeletonStream::forbidPrefix), so the
 ///   planner's next proposal avoids every skeleton that starts with it;
-/// - otherwise P2, then P3 (initialised from P2) on the whole skeleton; P3-feasible is a
-///   solution. Within a round, as in mbts: a P3 batch (`batchP3` jobs, by P2 cost + symbolic
-///   cost) whenever a skeleton waits for P3, else a P2 batch (`batchP2` jobs, by P1 cost +
-///   symbolic cost); the planner's order breaks ties. The whole skeleton is then forbidden as a
-///   prefix: like mbts, the search never extends a skeleton that reaches the goal;
+/// - otherwise P2, then P3 on the whole skeleton; P3-feasible is a solution. As in mbts, a
+///   skeleton's P3 runs right after its P2 in the same worker, initialised from that P2;
+///   within a round the skeletons take the free slots by P1 cost + symbolic cost (the
+///   planner's order breaks ties) and their outcomes are recorded as they arrive. The whole
+///   skeleton is then forbidden as a prefix (all of the round's prefixes are handed to the
+///   stream at the end of the round, in that order): like mbts, the search never extends a
+///   skeleton that reaches the goal;
 /// - a skeleton longer than `maxDepth` is not evaluated; its first maxDepth + 1 steps are
 ///   forbidden, which keeps every later proposal within the depth limit.
 /// Anytime: runs until `solutions` solutions, the time limit, or the planner finds no more
 /// skeletons (or fails). Each planner call gets the search's remaining time.
 ///
-/// Determinism: job seeds derive from the search seed and the prefix's operators, bound jobs
-/// are merged in prefix order, so for a deterministic planner the results do not depend on the
-/// thread count unless the time limit cuts the search.
+/// Determinism: job seeds derive from the search seed and the prefix's operators, P1 jobs
+/// are merged in prefix order and the forbidden prefixes reach the stream in a fixed order,
+/// so for a deterministic planner the bounds and their outcomes do not depend on the thread
+/// count unless the time limit cuts the search (with lookahead > 1, the order of the P2/P3
+/// records and solutions of one round follows the clock).
 ///
 /// SearchResult conventions: a record's `node` numbers the distinct prefix (1, 2, ... in the
 /// order first evaluated); stats.nodes counts distinct prefixes, stats.expanded the skeletons
@@ -88,8 +92,7 @@ struct StreamOptions {
 
 /// Runs the search. Preconditions: `stream` streams plans of `task.symbolic` (constructed on
 /// it) and nothing else uses it meanwhile. Uses from `options`: timeLimit, solutions, seed,
-/// threads, processes, maxDepth, batchP1, batchP2, batchP3, levelTimeLimit, progress,
-/// progressInterval.
+/// threads, processes, maxDepth, batchP1, levelTimeLimit, progress, progressInterval.
 StreamSearchResult solveSkeletonStream(const LgpTask& task, const BoundEvaluator& evaluator,
                                        external::SkeletonStream& stream,
                                        const SearchOptions& options,

@@ -90,7 +90,7 @@ TEST(BoundPool, ChainsThePathBoundToAFeasibleFirstInThreadsAndProcesses) {
   }
 }
 
-TEST(BoundPool, ChainedJobAfterTheDeadlineEndsAsTimeLimit) {
+TEST(BoundPool, ChainedJobAfterTheDeadlineIsNotStarted) {
   PoolTask t = chainedTask("ok", 1);
   t.deadline = steadySeconds() - 1;
   for (bool processes : {false, true}) {
@@ -98,7 +98,7 @@ TEST(BoundPool, ChainedJobAfterTheDeadlineEndsAsTimeLimit) {
     ASSERT_EQ(got.size(), 2u);
     EXPECT_TRUE(got.at("0/0").feasible);
     EXPECT_FALSE(got.at("0/1").feasible);
-    EXPECT_EQ(got.at("0/1").status.rfind("time-limit", 0), 0u) << got.at("0/1").status;
+    EXPECT_EQ(got.at("0/1").status, kNotStartedStatus);
   }
 }
 
