@@ -52,28 +52,14 @@ BoundStatus fromSolver(optim::SolverStatus s) {
   return BoundStatus::kInvalid;
 }
 
-BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const PathOptions& o,
-                       double timeLimit) {
-  BoundResult r;
-  r.level = pp.level();
-  optim::SolverOptions so = o.solver;
-  so.timeLimit = timeLimit;
-  if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
-  const optim::SolverResult sr = optim::solve(pp.problem(), x0, so);
-  r.status = fromSolver(sr.status);
-  r.message = sr.message;
-  r.iterations = sr.iterations;
-  r.cost = sr.cost;
-  r.equalityViolation = sr.violation.equalitySum;
-  r.inequalityViolation = sr.violation.inequalitySum + pp.constantViolation();
-  r.feasible = r.status != BoundStatus::kInvalid &&
-               r.equalityViolation + r.inequalityViolation < o.feasibilityTolerance;
+/// Fills the slices, term totals, worst terms and the kept point of r at x.
+void describe(const PathProblem& pp, const Eigen::VectorXd& x, BoundResult& r) {
   r.switchSlices = pp.switchSlices();
   r.dt = pp.dt();
-  r.slices = pp.sliceStates(sr.x);
+  r.slices = pp.sliceStates(x);
 
   optim::Evaluation e;
-  pp.problem().evaluate(sr.x, e);
+  pp.problem().evaluate(x, e);
   std::map<std::string, TermTotals> totals;
   const auto& terms = pp.problem().terms();
   for (size_t i = 0; i < terms.size(); ++i) {
@@ -101,8 +87,42 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
             [](const auto& a, const auto& b) { return a.second > b.second; });
   if (r.worstTerms.size() > 5) r.worstTerms.resize(5);
   auto keep = std::make_shared<CoarseSolution>();
-  keep->x = sr.x;
+  keep->x = x;
   r.internal = keep;
+}
+
+BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const PathOptions& o,
+                       double timeLimit) {
+  BoundResult r;
+  r.level = pp.level();
+  optim::SolverOptions so = o.solver;
+  so.timeLimit = timeLimit;
+  if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
+  const optim::SolverResult sr = optim::solve(pp.problem(), x0, so);
+  r.status = fromSolver(sr.status);
+  r.message = sr.message;
+  r.iterations = sr.iterations;
+  r.cost = sr.cost;
+  r.equalityViolation = sr.violation.equalitySum;
+  r.inequalityViolation = sr.violation.inequalitySum + pp.constantViolation();
+  r.feasible = r.status != BoundStatus::kInvalid &&
+               r.equalityViolation + r.inequalityViolation < o.feasibilityTolerance;
+  describe(pp, sr.x, r);
+  return r;
+}
+
+/// The bound's program evaluated at x, without solving (a point another program reached).
+BoundResult resultAt(const PathProblem& pp, const Eigen::VectorXd& x, const PathOptions& o) {
+  BoundResult r;
+  r.level = pp.level();
+  r.status = BoundStatus::kConverged;
+  optim::Evaluation e;
+  pp.problem().evaluate(x, e);
+  r.cost = e.objective;
+  r.equalityViolation = e.equality.value.cwiseAbs().sum();
+  r.inequalityViolation = e.inequality.value.cwiseMax(0.0).sum() + pp.constantViolation();
+  r.feasible = r.equalityViolation + r.inequalityViolation < o.feasibilityTolerance;
+  describe(pp, x, r);
   return r;
 }
 
@@ -144,6 +164,13 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       const Eigen::VectorXd xg = static_cast<const CoarseSolution*>(rg.internal.get())->x;
       BoundResult ra = solveBuilt(pp, xg, options, timeLimit > 0 ? timeLimit - used() : 0);
       total += ra.iterations;
+      // The guided program has the bound's constraints: a point feasible there is feasible
+      // here. The free solve from it can still leave it (its first steps, with fresh
+      // multipliers, go far): then the guided point is the answer, costed without guides.
+      if (!ra.feasible && rg.feasible) {
+        ra = resultAt(pp, xg, options);
+        ra.message = "feasible at the guided point";
+      }
       if (ra.feasible || ra.equalityViolation + ra.inequalityViolation <
                              r.equalityViolation + r.inequalityViolation) {
         r = std::move(ra);
