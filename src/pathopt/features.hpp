@@ -289,6 +289,8 @@ class PushNormal : public PathTerm {
 class PushLine : public PathTerm {
  public:
   PushLine(PathContext& ctx, int t, int object, int support, int angleVar, bool inequality);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;

@@ -2,6 +2,7 @@
 // second-order kinematics of geometry/kinematics_hessian.hpp and the distance Hessian of
 // collision/distance_hessian.hpp. Impulse and PushNormal have none (their contact normal's
 // first derivative is already a difference quotient): they keep the numeric curvature.
+#include <cmath>
 #include <vector>
 
 #include "collision/distance_hessian.hpp"
@@ -195,6 +196,50 @@ bool Above::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w
   if (colOffset(0) < 0) return true;
   const Eigen::Vector3d lam(w[0] - w[1], w[2] - w[3], 0);
   geometry::addRelativePositionHessian(st(0, x), support_, object_, lam, block(H, 0));
+  return true;
+}
+
+// v = sg dp . R_support aL(theta): the object's positions at both slices, the support's
+// rotation at t and the push angle theta (the extra column).
+bool PushLine::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                 HRef H) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const double theta = x[variables()[extraCol(0)]];
+  const double sg = inequality_ ? -1.0 : 1.0;
+  const double c = std::cos(theta), sn = std::sin(theta);
+  const Eigen::Vector3d aL = inequality_ ? Eigen::Vector3d(c, sn, 0) : Eigen::Vector3d(-sn, c, 0);
+  const Eigen::Vector3d daL = inequality_ ? Eigen::Vector3d(-sn, c, 0) : Eigen::Vector3d(-c, -sn, 0);
+  const Eigen::Matrix3d& R = s1.rotation(support_);
+  const Eigen::Vector3d p0 = s0.position(y_), p1 = s1.position(y_), dp = p1 - p0;
+  const double ws = w[0] * sg;
+  const int e = extraCol(0);
+  H(e, e) += -ws * dp.dot(R * aL);
+  Eigen::MatrixXd Ja, Jb, J0, J1;
+  s1.jacobianVector(support_, ws * aL, Ja);
+  s1.jacobianVector(support_, ws * daL, Jb);
+  s1.jacobianPosition(y_, Eigen::Vector3d::Zero(), J1);
+  if (colOffset(1) >= 0) {
+    geometry::addPointHessian(s1, y_, p1, R * (ws * aL), block(H, 1));
+    geometry::addVectorHessian(s1, support_, ws * aL, dp, block(H, 1));
+    const Eigen::MatrixXd C11 = Ja.transpose() * J1;
+    block(H, 1) += C11 + C11.transpose();
+    const Eigen::VectorXd g1 = J1.transpose() * (R * (ws * daL)) + Jb.transpose() * dp;
+    H.block(e, colOffset(1), 1, g1.size()) += g1.transpose();
+    H.block(colOffset(1), e, g1.size(), 1) += g1;
+  }
+  if (colOffset(0) >= 0) {
+    s0.jacobianPosition(y_, Eigen::Vector3d::Zero(), J0);
+    geometry::addPointHessian(s0, y_, p0, -(R * (ws * aL)), block(H, 0));
+    const Eigen::VectorXd g0 = -J0.transpose() * (R * (ws * daL));
+    H.block(e, colOffset(0), 1, g0.size()) += g0.transpose();
+    H.block(colOffset(0), e, g0.size(), 1) += g0;
+    if (colOffset(1) >= 0) {
+      const Eigen::MatrixXd C10 = -Ja.transpose() * J0;
+      block(H, 1, 0) += C10;
+      block(H, 0, 1) += C10.transpose();
+    }
+  }
   return true;
 }
 
