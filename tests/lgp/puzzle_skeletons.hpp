@@ -13,7 +13,7 @@ struct PuzzleSkeleton {
 
 inline const std::vector<PuzzleSkeleton>& puzzleSkeletons() {
   static const std::vector<PuzzleSkeleton> all = {
-      {"rss18/p1", "(grasp gripperR stick) (hitSlide stickTip redBall table) (grasp gripperL redBall)"},
+      {"rss18/p1", "(grasp gripperR stick) (push stickTip redBall table) (grasp gripperL redBall)"},
       {"rss18/p2", "(grasp gripperR stick) (push stick redBall table) (grasp gripperL redBall)"},
       {"rss18/p3", "(grasp gripperR stick1) (push stick1 redBall table) (grasp gripperL redBall)"},
       {"rss18/p4", "(grasp gripperL blueBall) (throw gripperL blueBall) (sit blueBall bucket)"},

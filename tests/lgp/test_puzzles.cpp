@@ -1,7 +1,7 @@
 // Puzzles end to end on the real path optimisation: each hand-written skeleton is feasible at
-// P3 and its trajectory passes verify; the search finds a verified solution. The puzzles that
-// solve in seconds (RSS'18 p4 and relay-throw) always run; the others take minutes or do not
-// solve yet (docs/lgp.md) and run when CORVID_PUZZLE_TESTS=1. Solves get generous time
+// P3 and its trajectory passes verify; the search finds a verified solution. What solves in
+// seconds (RSS'18 p4 and relay-throw, and p1's hand-written skeleton) always runs; the rest
+// takes minutes or does not solve yet (docs/lgp.md) and runs when CORVID_PUZZLE_TESTS=1. Solves get generous time
 // limits so that the outcome does not depend on the machine's load: the bound solves and
 // the search are deterministic until a limit cuts them.
 #include <gtest/gtest.h>
@@ -37,8 +37,11 @@ Loaded load(const std::string& dir) {
   return l;
 }
 
-bool enabled(const std::string& dir) {
+/// `search`: the whole search, else the hand-written skeleton alone (RSS'18 p1's push takes
+/// about 10 s: its P2 needs contact sides, so it stays in the suite).
+bool enabled(const std::string& dir, bool search) {
   if (dir == "rss18/p4" || dir == "puzzles/relay-throw") return true;
+  if (!search && dir == "rss18/p1") return true;
   const char* v = std::getenv("CORVID_PUZZLE_TESTS");
   return v && std::string(v) == "1";
 }
@@ -58,7 +61,7 @@ class Puzzle : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
   const auto& ps = testing::puzzleSkeletons()[GetParam()];
-  if (!enabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
+  if (!enabled(ps.dir, false)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   Loaded l = load(ps.dir);
   PathoptEvaluator ev(l.scene, l.task, generousLimits());
   SearchResult r = evaluateSkeleton(l.task, ev, parseSkeleton(l.task, ps.skeleton), 1, 600);
@@ -72,7 +75,7 @@ TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
 
 TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
   const auto& ps = testing::puzzleSkeletons()[GetParam()];
-  if (!enabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
+  if (!enabled(ps.dir, true)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   Loaded l = load(ps.dir);
   PathoptEvaluator ev(l.scene, l.task, generousLimits());
   SearchOptions o;
