@@ -264,6 +264,10 @@ std::vector<BoundPool::Event> BoundPool::wait(double timeout) {
   return out;
 }
 
+double BoundPool::runningCpuSeconds() const {
+  return impl_->processes ? impl_->children.runningCpuSeconds() : 0.0;
+}
+
 void BoundPool::stop() {
   Impl& m = *impl_;
   m.children.killAll();

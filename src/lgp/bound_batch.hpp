@@ -99,6 +99,9 @@ class BoundPool {
   /// Waits up to `timeout` seconds (< 0: without limit) until at least one outcome is there
   /// and returns all that are; returns at once when nothing runs.
   std::vector<Event> wait(double timeout);
+  /// CPU seconds used so far by running child processes (processes only; in threads, the
+  /// process's own CPU time covers the workers).
+  double runningCpuSeconds() const;
   /// Ends every running task (children killed; threads finish their job and are joined);
   /// outcomes not yet returned are dropped.
   void stop();

@@ -89,6 +89,7 @@ class Search {
     if (!nodes_[0].terminal) expandQueue_.insert({0.0, 0});
 
     BoundPool pool(workers_, opt_.processes);
+    pool_ = &pool;
     for (;;) {
       if (elapsed() >= opt_.timeLimit) {
         result_.status = SearchStatus::kTimeLimit;
@@ -122,6 +123,7 @@ class Search {
       }
     }
     pool.stop();
+    pool_ = nullptr;
     result_.stats.elapsed = elapsed();
     result_.stats.cpuSeconds = processCpuSeconds() - cpuAtStart_;
     progress(true);
@@ -367,7 +369,8 @@ class Search {
       for (int k = 0; k < 3; ++k) s.boundCost[k] = node.cost[k];
       s.skeleton = skeletonOf(n, &s.operators);
       s.trajectory = node.outcome[2]->trajectory;
-      s.cpuTime = processCpuSeconds() - cpuAtStart_;
+      // Including the bound processes still running: the CPU spent until this solution.
+      s.cpuTime = processCpuSeconds() - cpuAtStart_ + (pool_ ? pool_->runningCpuSeconds() : 0);
       result_.solutions.push_back(std::move(s));
       if (onSolution_) onSolution_(result_, static_cast<int>(result_.solutions.size()) - 1);
     }
@@ -450,6 +453,7 @@ class Search {
   int nextTicket_ = 0;
   SearchResult result_;
   std::chrono::steady_clock::time_point start_;
+  BoundPool* pool_ = nullptr;  ///< during run()
   double startSteady_ = 0;
   double cpuAtStart_ = 0;
   double lastProgress_ = -1e9;

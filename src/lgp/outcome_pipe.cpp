@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -273,6 +276,26 @@ std::vector<ChildProcesses::Message> ChildProcesses::poll(double timeout) {
     children_.erase(children_.begin() + static_cast<std::ptrdiff_t>(i));
   }
   return out;
+}
+
+double ChildProcesses::runningCpuSeconds() const {
+  static const double ticks = static_cast<double>(::sysconf(_SC_CLK_TCK));
+  double total = 0;
+  for (const auto& c : children_) {
+    std::ifstream in("/proc/" + std::to_string(c->pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Fields after the command name (which may hold spaces, so start after its ')'):
+    // state is field 3, utime and stime are fields 14 and 15.
+    const std::size_t close = text.rfind(')');
+    if (close == std::string::npos || ticks <= 0) continue;
+    std::istringstream fields(text.substr(close + 1));
+    std::string skip;
+    for (int f = 3; f < 14 && fields >> skip; ++f) {
+    }
+    double utime = 0, stime = 0;
+    if (fields >> utime >> stime) total += (utime + stime) / ticks;
+  }
+  return total;
 }
 
 void ChildProcesses::killAll() {

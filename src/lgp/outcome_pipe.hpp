@@ -61,6 +61,9 @@ class ChildProcesses {
   std::vector<Message> poll(double timeout);
   /// Kills every child still running (SIGKILL) and reaps it; their outcomes are dropped.
   void killAll();
+  /// User + system CPU seconds used so far by the children not yet reaped (from
+  /// /proc/PID/stat; 0 for a child whose entry cannot be read).
+  double runningCpuSeconds() const;
 
  private:
   struct Child;

@@ -2,6 +2,8 @@
 // by ticket, threads and child processes alike; the framing of a child's pipe.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <ctime>
 #include <map>
 #include <stdexcept>
 
@@ -100,6 +102,39 @@ TEST(BoundPool, ChainedJobAfterTheDeadlineIsNotStarted) {
     EXPECT_FALSE(got.at("0/1").feasible);
     EXPECT_EQ(got.at("0/1").status, kNotStartedStatus);
   }
+}
+
+/// Burns about `seconds` of CPU, then returns a feasible outcome.
+class SpinningWorker : public BoundWorker {
+ public:
+  explicit SpinningWorker(double seconds) : seconds_(seconds) {}
+  BoundOutcome evaluate(const BoundJob&) override {
+    std::clock_t start = std::clock();
+    volatile double x = 0;
+    while (static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC < seconds_) x = x + 1;
+    BoundOutcome o;
+    o.feasible = true;
+    return o;
+  }
+
+ private:
+  double seconds_;
+};
+
+TEST(BoundPool, CountsTheCpuOfRunningChildren) {
+  std::vector<std::unique_ptr<BoundWorker>> workers;
+  workers.push_back(std::make_unique<SpinningWorker>(0.5));
+  BoundPool pool(workers, true);
+  PoolTask t = chainedTask("ok", 1);
+  t.chained = false;
+  pool.start(0, t);
+  double seen = 0;
+  while (pool.busy() > 0) {
+    seen = std::max(seen, pool.runningCpuSeconds());
+    pool.wait(0.02);
+  }
+  EXPECT_GT(seen, 0.0) << "a spinning child's CPU shows while it runs";
+  EXPECT_EQ(pool.runningCpuSeconds(), 0.0) << "nothing runs any more";
 }
 
 TEST(OutcomePipe, FramesSurviveSplitReads) {
