@@ -103,4 +103,43 @@ WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
   return kase;
 }
 
+bool addNormalHessian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
+                      const Eigen::Vector3d& mu, double w, Eigen::Ref<Eigen::MatrixXd> H,
+                      Eigen::MatrixXd& Jn) {
+  if (r.coresOverlap) return false;
+  const geometry::Shape& sa = s.scene().frame(a).shape;
+  const geometry::Shape& sb = s.scene().frame(b).shape;
+  const Eigen::Vector3d& n = r.normal;
+  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
+  const double rho = (ca - cb).norm();
+  if (!(rho > 1e-9)) return false;
+  std::vector<Eigen::Vector3d> da, db;
+  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
+      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
+    return false;
+  if (da.empty() && db.empty()) {
+    Eigen::MatrixXd Ja, Jb;
+    s.jacobianWorldPoint(a, ca, Ja);
+    s.jacobianWorldPoint(b, cb, Jb);
+    const Eigen::MatrixXd Jr = Ja - Jb;
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - n * n.transpose();
+    const Eigen::Vector3d pm = P * mu;
+    const Eigen::Matrix3d Q =
+        -(n.dot(mu) * P + pm * n.transpose() + n * pm.transpose()) / (rho * rho);
+    Jn = P * Jr / rho;
+    H += w * (Jr.transpose() * Q * Jr);
+    geometry::addPointHessian(s, a, ca, w * pm / rho, H);
+    geometry::addPointHessian(s, b, cb, -w * pm / rho, H);
+    return true;
+  }
+  // Vertex on one side, face on the other: n is the face's normal, fixed on the face's body.
+  const bool faceOnB = da.empty() && db.size() == 2, faceOnA = db.empty() && da.size() == 2;
+  if (!faceOnA && !faceOnB) return false;
+  const int f = faceOnB ? b : a;
+  const Eigen::Vector3d local = s.rotation(f).transpose() * n;
+  s.jacobianVector(f, local, Jn);
+  geometry::addVectorHessian(s, f, local, w * mu, H);
+  return true;
+}
+
 }  // namespace corvid::collision

@@ -38,4 +38,13 @@ WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
                                const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H,
                                bool addPiece = true);
 
+/// The contact normal n (from B to A, DistanceResult::normal) where it is smooth in closed
+/// form: for a vertex-vertex witness n = (c_a - c_b) / |c_a - c_b|, for a vertex-face one
+/// the face's normal, fixed on its body. Jn = dn/dq (3 x numQ) and H += w * d2 (mu . n)/dq2.
+/// Returns false (Jn, H untouched) for other witnesses (edges, parallel features),
+/// overlapping or touching cores, cylinder or mesh cores.
+bool addNormalHessian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
+                      const Eigen::Vector3d& mu, double w, Eigen::Ref<Eigen::MatrixXd> H,
+                      Eigen::MatrixXd& Jn);
+
 }  // namespace corvid::collision

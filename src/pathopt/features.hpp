@@ -248,6 +248,8 @@ class Impulse : public PathTerm {
  public:
   Impulse(PathContext& ctx, ImpulseWindow window, int striker, int struck, int lambdaVar,
           double massX, double massY, bool momentum, int slideSupport);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -264,6 +266,8 @@ class Impulse : public PathTerm {
 class PushNormal : public PathTerm {
  public:
   PushNormal(PathContext& ctx, int t, int pusher, int object, bool inequality);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;

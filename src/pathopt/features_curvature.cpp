@@ -1,8 +1,9 @@
 // Exact constraint curvature (sum_r w_r d2 v_r / dx2) of the kinematic features, from the
 // second-order kinematics of geometry/kinematics_hessian.hpp and the distance Hessian of
-// collision/distance_hessian.hpp. Impulse and PushNormal have none (their contact normal's
-// first derivative is already a difference quotient): they keep the numeric curvature.
+// collision/distance_hessian.hpp. Impulse and PushNormal have it where the contact normal
+// is smooth in closed form (vertex-vertex or vertex-face witnesses), the differences elsewhere.
 #include <vector>
+#include <cstdlib>
 
 #include "collision/distance_hessian.hpp"
 #include "collision/signed_distance.hpp"
@@ -221,6 +222,98 @@ bool PushLine::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd
   const Eigen::MatrixXd C10 = -Jm.transpose() * J0;
   block(H, 1, 0) += C10;
   block(H, 0, 1) += C10.transpose();
+  return true;
+}
+
+bool Impulse::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                HRef H) const {
+  if (getenv("NOIMP")) return false;
+  const int n = static_cast<int>(w_.slices.size());
+  const int kc = w_.contact;
+  const int rows = support_ >= 0 ? 2 : 3;
+  const auto& sc = st(kc, x);
+  const collision::DistanceResult r = collision::frameDistance(sc, x_, y_);
+  const double lambda = x[variables()[extraCol(0)]];
+  // L = mu . (R + lambda c) + mu' . (m_x dv_x + R), mu = sum_i w_i P_i, mu' likewise over the
+  // momentum rows; P_i = e_i, or the support's x and y axes at the contact slice.
+  const Eigen::Vector3d ml(w[0], w[1], rows == 3 ? w[2] : 0.0);
+  Eigen::Vector3d mlp = Eigen::Vector3d::Zero();
+  if (momentum_) mlp = Eigen::Vector3d(w[rows], w[rows + 1], rows == 3 ? w[rows + 2] : 0.0);
+  const Eigen::Matrix3d Rs = support_ >= 0 ? sc.rotation(support_) : Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d mu = Rs * ml, mup = Rs * mlp;
+  Eigen::MatrixXd Jn;
+  Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(ctx_.numQ(slice(kc)), ctx_.numQ(slice(kc)));
+  if (colOffset(kc) >= 0 && !collision::addNormalHessian(sc, x_, y_, r, mu, lambda, Hn, Jn))
+    return false;
+  Eigen::Vector3d dvx = w_.constX, dvy = w_.constY;
+  std::vector<Eigen::MatrixXd> Jy(n), Jx(n);
+  for (int k = 0; k < n; ++k) {
+    const auto& s = st(k, x);
+    const bool active = colOffset(k) >= 0;
+    if (w_.cy[k] != 0) {
+      dvy += w_.cy[k] * s.position(y_);
+      if (active) {
+        s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
+        geometry::addPointHessian(s, y_, s.position(y_), my_ * w_.cy[k] * (mu + mup), block(H, k));
+      }
+    }
+    if (momentum_ && w_.cx[k] != 0) {
+      dvx += w_.cx[k] * s.position(x_);
+      if (active) {
+        s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx[k]);
+        geometry::addPointHessian(s, x_, s.position(x_), mx_ * w_.cx[k] * mup, block(H, k));
+      }
+    }
+  }
+  if (colOffset(kc) < 0) return true;
+  block(H, kc) += Hn;
+  const int lc = extraCol(0), c0 = colOffset(kc), nc = static_cast<int>(Jn.cols());
+  Eigen::RowVectorXd dLdq = mu.transpose() * Jn;  // d2 L / d lambda dq at the contact slice
+  if (support_ >= 0) {
+    const Eigen::Vector3d dir = my_ * dvy + lambda * r.normal;
+    const Eigen::Vector3d mom = mx_ * dvx + my_ * dvy;
+    geometry::addVectorHessian(sc, support_, ml, dir, block(H, kc));
+    if (momentum_) geometry::addVectorHessian(sc, support_, mlp, mom, block(H, kc));
+    Eigen::MatrixXd Jm, Jmp;
+    sc.jacobianVector(support_, ml, Jm);
+    sc.jacobianVector(support_, mlp, Jmp);
+    dLdq += r.normal.transpose() * Jm;
+    for (int k = 0; k < n; ++k) {
+      if (colOffset(k) < 0) continue;
+      Eigen::MatrixXd dDir = Eigen::MatrixXd::Zero(3, ctx_.numQ(slice(k)));
+      Eigen::MatrixXd dMom = dDir;
+      if (w_.cy[k] != 0) {
+        dDir += my_ * w_.cy[k] * Jy[k];
+        dMom += my_ * w_.cy[k] * Jy[k];
+      }
+      if (momentum_ && w_.cx[k] != 0) dMom += mx_ * w_.cx[k] * Jx[k];
+      if (k == kc) dDir += lambda * Jn;
+      Eigen::MatrixXd C = Jm.transpose() * dDir;
+      if (momentum_) C += Jmp.transpose() * dMom;
+      block(H, kc, k) += C;
+      block(H, k, kc) += C.transpose();
+    }
+  }
+  H.block(lc, c0, 1, nc) += dLdq;
+  H.block(c0, lc, nc, 1) += dLdq.transpose();
+  return true;
+}
+
+bool PushNormal::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                   HRef H) const {
+  if (colOffset(0) < 0) return true;
+  const auto& s = st(0, x);
+  const collision::DistanceResult r = collision::frameDistance(s, x_, y_);
+  const Eigen::Vector3d axisLocal = inequality_ ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis = s.rotation(y_) * axisLocal;
+  Eigen::MatrixXd Jn, Ja;
+  Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(ctx_.numQ(slice(0)), ctx_.numQ(slice(0)));
+  if (!collision::addNormalHessian(s, x_, y_, r, axis, w[0], Hn, Jn)) return false;
+  block(H, 0) += Hn;
+  geometry::addVectorHessian(s, y_, axisLocal, w[0] * r.normal, block(H, 0));
+  s.jacobianVector(y_, axisLocal, Ja);
+  const Eigen::MatrixXd C = w[0] * (Jn.transpose() * Ja);
+  block(H, 0) += C + C.transpose();
   return true;
 }
 

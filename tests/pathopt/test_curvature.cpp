@@ -151,7 +151,7 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::map<collision::WitnessCase, int> cases;
-  int compared = 0, failed = 0;
+  int compared = 0, failed = 0, normals = 0, normalsFailed = 0;
   for (size_t ia = 0; ia < shapes.size(); ++ia)
     for (size_t ib = 0; ib < shapes.size(); ++ib)
       for (int trial = 0; trial < 25; ++trial) {
@@ -183,12 +183,32 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
             });
         ++compared;
         if (maxAbs(H - F) > 1e-4 * std::max(1.0, maxAbs(F))) ++failed;
+        // The contact normal where it has a closed form (vertex-vertex, vertex-face).
+        const Eigen::Vector3d mu(u(rng), u(rng), u(rng));
+        Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jn;
+        if (!collision::addNormalHessian(s, a, b, r, mu, 1.0, Hn, Jn)) continue;
+        ++normals;
+        const Eigen::MatrixXd Fj = differenced(sc, s.q(), Eigen::Vector3d::UnitX(), [&](const SceneState& t) {
+          return Eigen::MatrixXd(collision::frameDistance(t, a, b).normal);
+        });
+        const Eigen::MatrixXd Fn = differenced(sc, s.q(), mu, [&](const SceneState& t) {
+          Eigen::MatrixXd H0 = Eigen::MatrixXd::Zero(14, 14), J;
+          if (!collision::addNormalHessian(t, a, b, collision::frameDistance(t, a, b), mu, 1.0, H0, J))
+            J.setConstant(3, 14, 1e9);
+          return J;
+        });
+        Eigen::MatrixXd Jn1 = Eigen::MatrixXd::Zero(1, 14);
+        Jn1.row(0) = Fj.row(0);  // d n_x / dq, differenced
+        const bool jOk = maxAbs(Jn.row(0) - Jn1) < 1e-5 * std::max(1.0, maxAbs(Jn1));
+        if (!jOk || maxAbs(Hn - Fn) > 1e-4 * std::max(1.0, maxAbs(Fn))) ++normalsFailed;
       }
   // Random poses give vertex-face, edge-edge, vertex-edge and vertex-vertex witnesses;
   // a difference step that crosses a feature boundary may fail (rarely).
   EXPECT_GT(compared, 200);
   EXPECT_LE(failed, compared / 50) << failed << " of " << compared;
   EXPECT_EQ(cases[collision::WitnessCase::kUnsupported], 0);
+  EXPECT_GT(normals, 60);
+  EXPECT_LE(normalsFailed, normals / 25) << normalsFailed << " of " << normals;
 }
 
 TEST(DistanceHessian, FaceOnFaceUsesThePieceThroughTheWitness) {
@@ -304,22 +324,31 @@ void checkCurvature(const PathProblem& pp, const Eigen::VectorXd& x, const std::
       }
       return F;
     };
-    const Eigen::MatrixXd F = differencedAt(1e-6);
-    const double scale = std::max(1.0, maxAbs(F));
-    // A distance whose witness feature changes within the step (parallel faces, a witness
-    // on a feature boundary) is not twice differentiable there: its difference quotient
-    // grows like 1/h instead of converging.
-    const bool distanceKind = kind == "touch" || kind == "collision" || kind == "push";
-    if (distanceKind && maxAbs(differencedAt(2.5e-7) - F) > 1e-4 * scale) {
+    // Impulse and push-normal Jacobians take the normal's derivative by differences of the
+    // distance query themselves: difference those with a coarser step and bound.
+    const bool normalKind = kind == "impulse" || kind == "pushAlign" || kind == "pushSide";
+    const double h = normalKind ? 2e-5 : 1e-6;
+    const Eigen::MatrixXd F = differencedAt(h);
+    const double scale = std::max(1.0, maxAbs(F)), tol = normalKind ? 1e-3 : 1e-4;
+    // Entry-wise, so that small cross terms (e.g. impulse magnitude x joints) are checked
+    // too, not only against the largest entry.
+    const Eigen::MatrixXd bound = tol * (F.cwiseAbs().array() + 0.01 * scale).matrix();
+    auto ratio = [&](const Eigen::MatrixXd& A) {
+      return ((A - F).cwiseAbs().array() / bound.array()).maxCoeff();
+    };
+    // The difference quotient is a reference only where it converges: a distance whose
+    // witness feature changes within the step (a witness on a feature boundary, parallel
+    // faces) is not twice differentiable there and its quotient grows like 1/h.
+    if (ratio(differencedAt(h / 4)) > 0.5) {
       ++tally.skippedKinked[kind];
       continue;
     }
     ++tally.exact[kind];
-    const double err = maxAbs(H - F);
-    if (err > 1e-4 * scale) {
+    const double err = ratio(H);
+    if (err > 1.0) {
       ++tally.failures;
-      ADD_FAILURE() << where << " " << term->name() << ": |exact - differenced| = " << err
-                    << " (scale " << scale << ")";
+      ADD_FAILURE() << where << " " << term->name() << ": |exact - differenced| is " << err
+                    << " times the bound (largest entry " << scale << ")";
     }
   }
 }
@@ -354,9 +383,9 @@ TEST(FeatureCurvature, ExactCurvatureMatchesDifferencedJacobiansAtRandomAndSolve
   for (const char* kind : {"quatNorm", "relHold", "posHold", "rotHold", "zeroAcc", "gravity", "slide",
                            "touch", "collision", "inside", "above", "pushLine", "pushForward"})
     EXPECT_GT(tally.exact[kind], 0) << kind;
-  // Impulse and push-normal rows keep the numeric curvature.
-  EXPECT_EQ(tally.exact.count("impulse"), 0u);
-  EXPECT_GT(tally.numericOnly["impulse"], 0);
+  // Impulse and push-normal rows are exact where the contact normal is (vertex-vertex or
+  // vertex-face witnesses) and differenced elsewhere.
+  for (const char* kind : {"impulse", "pushAlign", "pushSide"}) EXPECT_GT(tally.exact[kind], 0) << kind;
   std::string summary;
   for (const auto& [k, n] : tally.exact)
     summary += k + " " + std::to_string(n) + " (kinked " + std::to_string(tally.skippedKinked[k]) + "), ";

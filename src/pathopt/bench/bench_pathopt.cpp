@@ -2,10 +2,9 @@
 // tray (tests/pathopt/scenes/two_arm_grasp_place.yaml). Targets (issue 4): P1 < 5 ms,
 // P2 < 30 ms, P3 at 20 slices per phase < 300 ms, P3 growing about linearly with the slices
 // per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
-// _LBFGS, _GaussNewton and _Numeric variants compare the Hessian choices (default:
-// Gauss-Newton plus the exact constraint curvature, differences only where a feature has no
-// exact form; _Numeric differences everywhere; _GaussNewton leaves the curvature out, which
-// is the fallback),
+// _LBFGS, _GaussNewton and _Analytic variants compare the Hessian choices (default:
+// Gauss-Newton plus the constraint curvature by differences; _Analytic takes it exactly
+// where the feature has an exact form; _GaussNewton leaves it out, which is the fallback),
 // _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off.
 
 #include <benchmark/benchmark.h>
@@ -40,14 +39,14 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kGaussNewton, kNumeric, kOmpl, kUndamped };
+enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kOmpl, kUndamped };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
   o.slicesPerPhase = slices;
   if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
   if (v == Variant::kGaussNewton) o.numericCurvature = false;
-  if (v == Variant::kNumeric) o.analyticCurvature = false;
+  if (v == Variant::kAnalytic) o.analyticCurvature = true;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
   return o;
@@ -95,14 +94,14 @@ void BM_P2_GraspPlace_GaussNewton(benchmark::State& s) {
 void BM_P3_GraspPlace_GaussNewton(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kGaussNewton, static_cast<int>(s.range(0)));
 }
-void BM_P1_GraspPlace_Numeric(benchmark::State& s) {
-  run(s, BoundLevel::kPose, Variant::kNumeric, 20);
+void BM_P1_GraspPlace_Analytic(benchmark::State& s) {
+  run(s, BoundLevel::kPose, Variant::kAnalytic, 20);
 }
-void BM_P2_GraspPlace_Numeric(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kNumeric, 20);
+void BM_P2_GraspPlace_Analytic(benchmark::State& s) {
+  run(s, BoundLevel::kSequence, Variant::kAnalytic, 20);
 }
-void BM_P3_GraspPlace_Numeric(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kNumeric, static_cast<int>(s.range(0)));
+void BM_P3_GraspPlace_Analytic(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kAnalytic, static_cast<int>(s.range(0)));
 }
 
 void BM_P3_GraspPlace_Ompl(benchmark::State& s) {
@@ -124,9 +123,9 @@ BENCHMARK(BM_P3_GraspPlace_LBFGS)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P1_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_GaussNewton)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P1_GraspPlace_Numeric)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_Numeric)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Numeric)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P1_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Analytic)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
