@@ -73,9 +73,13 @@ struct PathOptions {
   /// a feasible point (measured in docs/pathopt.md).
   bool numericCurvature = true;
   /// With numericCurvature: take the exact second derivatives where the feature has them
-  /// (kinematic features, distances with unique witness features; see docs/pathopt.md) and
-  /// the finite differences only elsewhere. false: finite differences everywhere.
-  bool analyticCurvature = true;
+  /// (kinematic features, distances with unique witness features, impulse and push normals
+  /// at vertex-vertex or vertex-face contacts; see docs/pathopt.md) and the finite
+  /// differences only elsewhere: 30-50 % less time per iteration, the same iterates to about
+  /// 1e-5, but on the benchmark's P3 at 20 slices per phase (and two physics tests) the
+  /// solve then lands in a cycle that the differences happen to escape, so it is off by
+  /// default for now. false: finite differences everywhere.
+  bool analyticCurvature = false;
   /// P1 and P2: when a solve ends infeasible, solve again from up to this many perturbed
   /// starts (robot joints moved by N(0, restartNoise^2) rad, clipped to their limits; one
   /// generator seeded from `seed`), time permitting. Local solvers stop at infeasible
