@@ -63,6 +63,11 @@ int run(int argc, char** argv) {
   double timeLimit = 60, phaseDuration = 0.5;
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
+#ifdef CORVID_LGP_HAVE_PATHOPT
+  int poseRestarts = pathopt::PathOptions{}.restarts;
+#else
+  int poseRestarts = 0;
+#endif
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   ArgParser args("corvid solve",
@@ -86,6 +91,10 @@ int run(int argc, char** argv) {
   args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (it starts from its node's P2)", 0.01,
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
+  args.option("p1-restarts", &poseRestarts,
+              "perturbed restarts of an infeasible P1 solve (P2 keeps the path options' "
+              "restarts)",
+              0, 100);
   args.option("planner", &planner,
               "where skeletons come from: mbts (multi-bound tree search), external:NAME or "
               "'external:CMD {domain} {problem} {plan}' (an IPC planner, see docs/external.md), "
@@ -167,7 +176,7 @@ int run(int argc, char** argv) {
   po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
-  lgp::PathoptEvaluator evaluator(scene, lgpTask, po);
+  lgp::PathoptEvaluator evaluator(scene, lgpTask, po, poseRestarts);
 
   lgp::SearchOptions so;
   so.timeLimit = timeLimit;

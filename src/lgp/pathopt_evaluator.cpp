@@ -12,13 +12,14 @@ namespace {
 class PathoptWorker : public BoundWorker {
  public:
   PathoptWorker(const geometry::Scene& scene, const LgpTask& task,
-                const pathopt::PathOptions& options)
-      : scene_(scene), task_(task), options_(options) {}
+                const pathopt::PathOptions& options, int poseRestarts)
+      : scene_(scene), task_(task), options_(options), poseRestarts_(poseRestarts) {}
 
   BoundOutcome evaluate(const BoundJob& job) override {
     pathopt::PathOptions o = options_;
     o.seed = static_cast<unsigned>(job.seed & 0xffffffffu);
     if (job.timeLimit > 0) o.timeLimit = std::min(o.timeLimit, job.timeLimit);
+    if (job.level == pathopt::BoundLevel::kPose && poseRestarts_ >= 0) o.restarts = poseRestarts_;
     const pathopt::BoundResult* init = nullptr;
     if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
       init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());
@@ -56,16 +57,17 @@ class PathoptWorker : public BoundWorker {
   const geometry::Scene& scene_;
   const LgpTask& task_;
   pathopt::PathOptions options_;
+  int poseRestarts_;
 };
 
 }  // namespace
 
 PathoptEvaluator::PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
-                                   const pathopt::PathOptions& options)
-    : scene_(scene), task_(task), options_(options) {}
+                                   const pathopt::PathOptions& options, int poseRestarts)
+    : scene_(scene), task_(task), options_(options), poseRestarts_(poseRestarts) {}
 
 std::unique_ptr<BoundWorker> PathoptEvaluator::makeWorker() const {
-  return std::make_unique<PathoptWorker>(scene_, task_, options_);
+  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_);
 }
 
 Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,

@@ -16,14 +16,16 @@ namespace corvid::lgp {
 class PathoptEvaluator : public BoundEvaluator {
  public:
   /// `scene` and `task` must outlive the evaluator. `options.seed` is replaced per job.
+  /// `poseRestarts` >= 0 replaces options.restarts for P1 solves only (-1: as `options`).
   PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
-                   const pathopt::PathOptions& options);
+                   const pathopt::PathOptions& options, int poseRestarts = -1);
   std::unique_ptr<BoundWorker> makeWorker() const override;
 
  private:
   const geometry::Scene& scene_;
   const LgpTask& task_;
   pathopt::PathOptions options_;
+  int poseRestarts_;
 };
 
 /// The trajectory file of a P3 result: every frame with geometry that is not a robot link

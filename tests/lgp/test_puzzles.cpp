@@ -85,6 +85,30 @@ TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
   expectVerified(*r.solutions[0].trajectory, ps.dir);
 }
 
+// p4's right arm cannot grasp the ball (out of reach): P1 is infeasible from every start, so
+// the restarts decide its iterations. --p1-restarts 0 keeps one start (plus the curvature
+// fallback); the default adds two perturbed ones.
+TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
+  Loaded l = load("rss18/p4");
+  const pathopt::PathOptions o = generousLimits();
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  BoundJob job;
+  job.skeleton = &sk;
+  job.level = pathopt::BoundLevel::kPose;
+  job.seed = 1;
+  int iterations[2] = {0, 0};
+  for (int restarts : {0, 2}) {
+    PathoptEvaluator ev(l.scene, l.task, o, restarts);
+    BoundOutcome r = ev.makeWorker()->evaluate(job);
+    EXPECT_FALSE(r.feasible) << r.status;
+    iterations[restarts / 2] = r.iterations;
+  }
+  EXPECT_LE(iterations[0], 2 * o.poseMaxIterations);
+  EXPECT_GT(iterations[1], 2 * o.poseMaxIterations);
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Puzzle,
                          ::testing::Range<std::size_t>(0, testing::puzzleSkeletons().size()),
                          [](const ::testing::TestParamInfo<std::size_t>& i) {
