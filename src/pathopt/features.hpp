@@ -248,6 +248,8 @@ class Impulse : public PathTerm {
  public:
   Impulse(PathContext& ctx, ImpulseWindow window, int striker, int struck, int lambdaVar,
           double massX, double massY, bool momentum, int slideSupport);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -276,6 +278,8 @@ class PushNormal : public PathTerm {
  public:
   PushNormal(PathContext& ctx, int t, int pusher, int object, int support, int angleVar,
              bool inequality);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
