@@ -284,6 +284,20 @@ void IpoptAdapter::updateDamping(const Ipopt::Number* x) {
   }
   dampStep_ = step;
   dampHaveStep_ = true;
+  if (options_.longCycleDamping) {
+    dampHistory_.push_back(xv);
+    dampStepNorms_.push_back(step.norm());
+    if (dampHistory_.size() > 13) {
+      dampHistory_.erase(dampHistory_.begin());
+      dampStepNorms_.erase(dampStepNorms_.begin());
+    }
+    const int k = static_cast<int>(dampHistory_.size()) - 1;
+    double longest = 0;
+    for (int j = k - 1; j >= 0 && !reversed; --j) {
+      longest = std::max(longest, dampStepNorms_[j + 1]);
+      reversed = k - j >= 3 && (xv - dampHistory_[j]).norm() < 0.1 * longest;
+    }
+  }
   reversals_ = reversed ? reversals_ + 1 : 0;
   if (reversals_ >= 2) {
     rho_ = rho_ > 0 ? std::min(4.0 * rho_, 1e4) : 1.0;

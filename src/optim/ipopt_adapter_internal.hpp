@@ -83,6 +83,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   std::vector<int> hessDiagonal_;  // Hessian entries on the diagonal
   // Cycle damping: the last two Hessian points, the step between them, the state.
   Eigen::VectorXd dampX_, dampStep_;
+  std::vector<Eigen::VectorXd> dampHistory_;
+  std::vector<double> dampStepNorms_;
   bool dampHaveX_ = false, dampHaveStep_ = false;
   int reversals_ = 0;
   double rho_ = 0.0;

@@ -49,6 +49,11 @@ struct SolverOptions {
   /// between two points with full steps for dozens of iterations; damping shortens the
   /// steps of exactly those iterations and leaves every other iteration untouched.
   bool cycleDamping = false;
+  /// With cycleDamping: also count as a reversal an iterate that comes back within 0.1 of
+  /// the longest step since to one of the last 12 (three or more iterations earlier), i.e.
+  /// cycles longer than two steps. Measured: the benchmark's P3 at 20 slices per phase
+  /// cycled with period 8 next to box-corner contacts (docs/pathopt.md).
+  bool longCycleDamping = false;
   bool warmStart = false;  ///< use the multipliers passed to solve() (warm_start_init_point)
   int printLevel = 0;      ///< Ipopt print_level; 0 keeps Ipopt silent
   std::string linearSolver = "mumps";

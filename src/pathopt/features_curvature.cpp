@@ -3,7 +3,6 @@
 // collision/distance_hessian.hpp. Impulse and PushNormal have it where the contact normal
 // is smooth in closed form (vertex-vertex or vertex-face witnesses), the differences elsewhere.
 #include <vector>
-#include <cstdlib>
 
 #include "collision/distance_hessian.hpp"
 #include "collision/signed_distance.hpp"
@@ -227,7 +226,6 @@ bool PushLine::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd
 
 bool Impulse::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
                                 HRef H) const {
-  if (getenv("NOIMP")) return false;
   const int n = static_cast<int>(w_.slices.size());
   const int kc = w_.contact;
   const int rows = support_ >= 0 ? 2 : 3;

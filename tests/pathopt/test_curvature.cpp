@@ -394,5 +394,24 @@ TEST(FeatureCurvature, ExactCurvatureMatchesDifferencedJacobiansAtRandomAndSolve
   std::cout << "[ curvature ] " << summary << "\n";
 }
 
+// The benchmark's P3 at 20 slices per phase: with the exact curvature Ipopt cycled with
+// period 8 (a full step that breaks the box-corner contact, small steps back) until the
+// iteration limit; the long-cycle damping breaks that cycle.
+TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
+  const geometry::Scene scene =
+      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
+  PathOptions o;
+  o.analyticCurvature = true;
+  o.solver.longCycleDamping = true;
+  o.curvatureFallback = false;
+  const BoundResult p2 = solveBound(scene, sk, BoundLevel::kSequence, o);
+  ASSERT_TRUE(p2.feasible) << p2.briefReport();
+  const BoundResult p3 = solveBound(scene, sk, BoundLevel::kPath, o, &p2);
+  ASSERT_TRUE(p3.feasible) << p3.briefReport();
+  EXPECT_LT(p3.iterations, 150) << p3.briefReport();
+  EXPECT_NEAR(p3.cost, 151.0, 0.5);
+}
+
 }  // namespace
 }  // namespace corvid::pathopt

@@ -4,7 +4,8 @@
 // per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
 // _LBFGS, _GaussNewton and _Analytic variants compare the Hessian choices (default:
 // Gauss-Newton plus the constraint curvature by differences; _Analytic takes it exactly
-// where the feature has an exact form; _GaussNewton leaves it out, which is the fallback),
+// where the feature has an exact form; _GaussNewton leaves it out, which is the fallback;
+// _Long and _AnalyticLong add the long-cycle damping of optim::SolverOptions),
 // _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off.
 
 #include <benchmark/benchmark.h>
@@ -39,14 +40,15 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kOmpl, kUndamped };
+enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
   o.slicesPerPhase = slices;
   if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
   if (v == Variant::kGaussNewton) o.numericCurvature = false;
-  if (v == Variant::kAnalytic) o.analyticCurvature = true;
+  if (v == Variant::kAnalytic || v == Variant::kAnalyticLong) o.analyticCurvature = true;
+  if (v == Variant::kAnalyticLong || v == Variant::kLong) o.solver.longCycleDamping = true;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
   return o;
@@ -103,6 +105,19 @@ void BM_P2_GraspPlace_Analytic(benchmark::State& s) {
 void BM_P3_GraspPlace_Analytic(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kAnalytic, static_cast<int>(s.range(0)));
 }
+void BM_P1_GraspPlace_AnalyticLong(benchmark::State& s) {
+  run(s, BoundLevel::kPose, Variant::kAnalyticLong, 20);
+}
+void BM_P2_GraspPlace_AnalyticLong(benchmark::State& s) {
+  run(s, BoundLevel::kSequence, Variant::kAnalyticLong, 20);
+}
+void BM_P3_GraspPlace_AnalyticLong(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kAnalyticLong, static_cast<int>(s.range(0)));
+}
+void BM_P2_GraspPlace_Long(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kLong, 20); }
+void BM_P3_GraspPlace_Long(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kLong, static_cast<int>(s.range(0)));
+}
 
 void BM_P3_GraspPlace_Ompl(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kOmpl, static_cast<int>(s.range(0)));
@@ -126,6 +141,11 @@ BENCHMARK(BM_P3_GraspPlace_GaussNewton)->Arg(10)->Arg(20)->Arg(40)->Unit(benchma
 BENCHMARK(BM_P1_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Analytic)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P1_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_AnalyticLong)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P2_GraspPlace_Long)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Long)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
