@@ -133,7 +133,7 @@ bool IpoptAdapter::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& 
   nnzJac = static_cast<Ipopt::Index>(jacRow_.size());
   nnzHess = static_cast<Ipopt::Index>(hessRow_.size());
   style = C_STYLE;
-  start_ = std::chrono::steady_clock::now();
+  cpuStart_ = threadCpuSeconds();
   return true;
 }
 
@@ -357,8 +357,7 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
     }
   }
   if (options_.timeLimit > 0) {
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double s = threadCpuSeconds() - cpuStart_;
     if (s > options_.timeLimit) {
       timedOut_ = true;
       return false;

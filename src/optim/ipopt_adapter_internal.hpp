@@ -94,7 +94,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool cacheValid_ = false;
   bool evalOk_ = false;
   Evaluation eval_;
-  std::chrono::steady_clock::time_point start_;
+  double cpuStart_ = 0;  // CPU seconds of this thread when the solve started
   bool timedOut_ = false;
   bool stalled_ = false;
   bool noProgress_ = false;

@@ -12,6 +12,10 @@
 
 namespace corvid::optim {
 
+/// CPU seconds used so far by the calling thread (the clock of SolverOptions::timeLimit).
+double threadCpuSeconds();
+
+
 /// How the Hessian of the Lagrangian is formed.
 enum class HessianMode {
   kGaussNewton,  ///< 2 J^T J of the sum-of-squares costs; constraint curvature ignored
@@ -24,8 +28,9 @@ struct SolverOptions {
   /// weighted by their multipliers.
   bool constraintCurvature = true;
   int maxIterations = 300;
-  /// Wall-clock limit in seconds (checked every iteration; Ipopt's max_cpu_time is set to
-  /// the same value). <= 0 means none.
+  /// Limit in CPU seconds of the solving thread, checked every iteration: a solve ends the
+  /// same way however loaded the machine is (a wall-clock limit cut two parallel P3s of a
+  /// search at half the iterations they got alone). <= 0 means none.
   double timeLimit = 10.0;
   double tolerance = 1e-6;            ///< Ipopt tol (scaled NLP error)
   double constraintTolerance = 1e-6;  ///< Ipopt constr_viol_tol (absolute, unscaled)

@@ -130,7 +130,7 @@ BoundResult resultAt(const PathProblem& pp, const Eigen::VectorXd& x, const Path
 BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
                        const PathOptions& options, const PathProblem* coarse,
                        const Eigen::VectorXd* coarseX, double timeLimit) {
-  const auto start = std::chrono::steady_clock::now();
+  const double cpu0 = optim::threadCpuSeconds();
   PathProblem pp(scene, skeleton, level, options, coarse, coarseX);
   Eigen::VectorXd x0 = pp.initialGuess();
   std::string init;
@@ -141,9 +141,9 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   }
   BoundResult r = solveBuilt(pp, x0, options, timeLimit);
   r.message += init;
-  auto used = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  // Budgets are CPU seconds of this thread, like the solver's limit: how a bound ends does
+  // not depend on the machine's load.
+  auto used = [&] { return optim::threadCpuSeconds() - cpu0; };
   if (!r.feasible && level == BoundLevel::kSequence && options.contactSides > 0) {
     // Contact sides: a guided first solve puts the striker (pusher) on one side of its
     // object, then the bound's own program is solved from there.
@@ -225,9 +225,8 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
 BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
                        const PathOptions& options, const BoundResult* initialisation) {
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  const double cpu0 = optim::threadCpuSeconds();
+  auto elapsed = [&] { return optim::threadCpuSeconds() - cpu0; };
   BoundResult r;
   r.level = level;
   if (skeleton.steps.empty()) {
@@ -280,7 +279,7 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
     r.status = BoundStatus::kInvalid;
     r.message = ex.what();
   }
-  r.seconds = elapsed();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

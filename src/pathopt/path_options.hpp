@@ -47,7 +47,9 @@ struct PathOptions {
   // --- solving -------------------------------------------------------------------------
   /// A bound is feasible when its total violation (sum |h| + sum max(0, g)) is below this.
   double feasibilityTolerance = 1e-3;
-  /// Wall-clock limit per bound solve in seconds (P3 with its P2 initialisation counts once).
+  /// Limit per bound solve in CPU seconds of the solving thread (P3 with its P2
+  /// initialisation counts once; restarts and fallbacks share it): outcomes do not depend
+  /// on the machine's load. BoundResult::seconds reports wall time.
   double timeLimit = 10.0;
   /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
   /// adaptive barrier update (fewer iterations on the physics scenes), the damping of

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "lambda_term.hpp"
 #include "optim/finite_difference.hpp"
@@ -206,6 +208,30 @@ TEST(Solver, TimeLimitIsReported) {
   o.timeLimit = 1e-9;
   SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
   EXPECT_EQ(r.status, SolverStatus::kTimeLimit) << r.fullReport();
+}
+
+TEST(Solver, TimeLimitCountsCpuSecondsNotWaiting) {
+  // Every evaluation sleeps 2 ms: the Rosenbrock solve waits far longer than its limit of
+  // 0.05 s but uses little CPU, so it converges (a wall-clock limit would cut it).
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("slowRosen", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                       v[0] = 10 * (x[1] - x[0] * x[0]);
+                       v[1] = 1 - x[0];
+                       j(0, 0) = -20 * x[0];
+                       j(0, 1) = 10;
+                       j(1, 0) = -1;
+                     },
+                     {{0, 0}, {0, 1}, {1, 0}}),
+            TermKind::kCost);
+  SolverOptions o;
+  o.timeLimit = 0.05;
+  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_GT(r.seconds, o.timeLimit);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-4);
 }
 
 TEST(Solver, InvalidOptionsAreRejectedWithReason) {
