@@ -1,6 +1,7 @@
 #include "lgp/pathopt_evaluator.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "lgp/verify.hpp"
 #include "pathopt/bound.hpp"
@@ -34,6 +35,15 @@ class PathoptWorker : public BoundWorker {
     out.seconds = r->seconds;
     out.status = pathopt::boundStatusName(r->status);
     if (!r->message.empty() && !r->feasible) out.status += ": " + r->message;
+    if (!r->feasible && !r->worstTerms.empty()) {
+      // What to look at first when a skeleton one expected to work fails.
+      out.status += "; worst:";
+      for (std::size_t i = 0; i < r->worstTerms.size() && i < 3; ++i) {
+        char v[32];
+        std::snprintf(v, sizeof v, " %.3g", r->worstTerms[i].second);
+        out.status += " " + r->worstTerms[i].first + v;
+      }
+    }
     if (job.level == pathopt::BoundLevel::kPath && r->feasible) {
       out.trajectory = std::make_shared<Trajectory>(
           makeTrajectory(scene_, *job.skeleton, *r, task_, o.gravity));

@@ -1,9 +1,9 @@
 // Puzzles end to end on the real path optimisation: each hand-written skeleton is feasible at
 // P3 and its trajectory passes verify; the search finds a verified solution. What solves in
 // seconds (RSS'18 p4 and relay-throw, and p1's hand-written skeleton) always runs; the rest
-// takes minutes or does not solve yet (docs/lgp.md) and runs when CORVID_PUZZLE_TESTS=1. Solves get generous time
-// limits so that the outcome does not depend on the machine's load: the bound solves and
-// the search are deterministic until a limit cuts them.
+// takes minutes or does not solve yet (docs/lgp.md) and runs when CORVID_PUZZLE_TESTS=1.
+// Solves get generous time limits: the bound solves are deterministic (CPU-second limits)
+// and so is the search until its wall-clock limit cuts it.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -106,6 +106,10 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
     PathoptEvaluator ev(l.scene, l.task, o, restarts);
     BoundOutcome r = ev.makeWorker()->evaluate(job);
     EXPECT_FALSE(r.feasible) << r.status;
+    // The right arm cannot reach the ball: the status names the violated rows of the
+    // grasp, worst first (the new joint's relative pose, its quaternion, inside).
+    EXPECT_NE(r.status.find("; worst: relHold:blueBall@1 "), std::string::npos) << r.status;
+    EXPECT_NE(r.status.find(" inside:gripperR,blueBall@1 "), std::string::npos) << r.status;
     iterations[restarts / 2] = r.iterations;
   }
   EXPECT_LE(iterations[0], 2 * o.poseMaxIterations);
