@@ -48,6 +48,15 @@ LgpTask makeTask() {
   return t;
 }
 
+bool graspsBallOnlyAfterPull(const std::vector<pathopt::SkeletonStep>& steps) {
+  bool pulled = false;
+  for (const auto& s : steps) {
+    if (s.action == "pull") pulled = true;
+    if (s.action == "grasp" && s.args[1] == "ball" && !pulled) return false;
+  }
+  return true;
+}
+
 /// grasp g ball is feasible only after the pull; cost = 1 per step plus a per-level offset,
 /// plus a seed-dependent jitter at P3 (so that determinism tests see the seed).
 class TableEvaluator : public BoundEvaluator {
@@ -69,12 +78,7 @@ class TableEvaluator : public BoundEvaluator {
           log->calls.insert(std::to_string(static_cast<int>(job.level)) + " " + text);
         }
         BoundOutcome o;
-        bool pulled = false;
-        o.feasible = true;
-        for (const auto& s : steps) {
-          if (s.action == "pull") pulled = true;
-          if (s.action == "grasp" && s.args[1] == "ball" && !pulled) o.feasible = false;
-        }
+        o.feasible = graspsBallOnlyAfterPull(steps);
         o.cost = static_cast<double>(steps.size());
         for (const auto& s : steps)
           if (s.action == "wave") o.cost += 5;
@@ -388,12 +392,7 @@ class OwnStepEvaluator : public BoundEvaluator {
       BoundOutcome evaluate(const BoundJob& job) override {
         const auto& steps = job.skeleton->steps;
         BoundOutcome o;
-        bool pulled = false;
-        o.feasible = true;
-        for (const auto& s : steps) {
-          if (s.action == "pull") pulled = true;
-          if (s.action == "grasp" && s.args[1] == "ball" && !pulled) o.feasible = false;
-        }
+        o.feasible = graspsBallOnlyAfterPull(steps);
         const bool spin = steps.back().action.rfind("spin", 0) == 0;
         o.cost = job.level == BoundLevel::kPose ? (spin ? 0.0 : 1.0) : static_cast<double>(steps.size());
         o.status = o.feasible ? "converged" : "infeasible";

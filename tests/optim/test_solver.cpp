@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "lambda_term.hpp"
@@ -13,12 +14,14 @@ namespace {
 
 using testing::makeTerm;
 
-// Rosenbrock as sum of squares: r = (10 (y - x^2), 1 - x), minimum 0 at (1, 1).
-Problem rosenbrock() {
+// Rosenbrock as sum of squares: r = (10 (y - x^2), 1 - x), minimum 0 at (1, 1). `wait`
+// runs before every evaluation.
+Problem rosenbrock(std::function<void()> wait = {}) {
   Problem p;
   p.addVariables("x", 2);
   p.addTerm(makeTerm("rosen", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                     [wait](const Eigen::VectorXd& x, auto v, auto j) {
+                       if (wait) wait();
                        v[0] = 10 * (x[1] - x[0] * x[0]);
                        v[1] = 1 - x[0];
                        j(0, 0) = -20 * x[0];
@@ -213,19 +216,7 @@ TEST(Solver, TimeLimitIsReported) {
 TEST(Solver, TimeLimitCountsCpuSecondsNotWaiting) {
   // Every evaluation sleeps 2 ms: the Rosenbrock solve waits far longer than its limit of
   // 0.05 s but uses little CPU, so it converges (a wall-clock limit would cut it).
-  Problem p;
-  p.addVariables("x", 2);
-  p.addTerm(makeTerm("slowRosen", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-                       v[0] = 10 * (x[1] - x[0] * x[0]);
-                       v[1] = 1 - x[0];
-                       j(0, 0) = -20 * x[0];
-                       j(0, 1) = 10;
-                       j(1, 0) = -1;
-                     },
-                     {{0, 0}, {0, 1}, {1, 0}}),
-            TermKind::kCost);
+  Problem p = rosenbrock([] { std::this_thread::sleep_for(std::chrono::milliseconds(2)); });
   SolverOptions o;
   o.timeLimit = 0.05;
   SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
