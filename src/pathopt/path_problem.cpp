@@ -401,10 +401,7 @@ void PathProblem::Impl::addCollisionTerms() {
       const int s = layout.switchSlice[j];
       if (s < 0 || t < s - 1 - window || t > s + window) continue;
       for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
-      // ... and the slice after it in P3: the object has barely moved off its support then,
-      // face on face at the distance's kink (Ipopt cycled there with period 8 on the
-      // benchmark's P3/20); one slice of 25 ms cannot sink it far, and corvid verify checks.
-      if (t < s - 1 || t > s + window) continue;
+      if (t < s - 1 || t > s) continue;
       for (int f : model.switchedFrames[j]) {
         const FrameMode& m = model.modes[j + 1][f];
         if (m.parent >= 0) mark(f, m.parent);

@@ -410,8 +410,7 @@ TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
   const BoundResult p3 = solveBound(scene, sk, BoundLevel::kPath, o, &p2);
   ASSERT_TRUE(p3.feasible) << p3.briefReport();
   EXPECT_LT(p3.iterations, 150) << p3.briefReport();
-  // The local optimum P3 reaches (the table-box pair exempt one slice after the lift).
-  EXPECT_NEAR(p3.cost, 148.66, 0.5);
+  EXPECT_NEAR(p3.cost, 151.0, 0.5);
 }
 
 }  // namespace
