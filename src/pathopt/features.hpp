@@ -160,6 +160,9 @@ class PlanarAcceleration : public PathTerm {
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
+  /// (p(t) - 2 p(t-1) + p(t-2)) / dt of the frame's world position, and the position
+  /// Jacobian of each window slice.
+  Eigen::Vector3d velocityChange(const Eigen::VectorXd& x, std::vector<Eigen::MatrixXd>& Jp) const;
   int frame_, support_;
   double dt_;
 };

@@ -142,13 +142,8 @@ bool WorldAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen:
 bool PlanarAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
                                            HRef H) const {
   const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
-  Eigen::Vector3d dv = Eigen::Vector3d::Zero();
-  std::vector<Eigen::MatrixXd> Jp(3);
-  for (int k = 0; k < 3; ++k) {
-    const auto& s = st(k, x);
-    dv += c[k] * s.position(frame_);
-    if (colOffset(k) >= 0) s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp[k]);
-  }
+  std::vector<Eigen::MatrixXd> Jp;
+  const Eigen::Vector3d dv = velocityChange(x, Jp);
   // L = m . dv with m = R_support (w0, w1, 0), a vector fixed on the support at slice t.
   const auto& s2 = st(2, x);
   const Eigen::Vector3d local(w[0], w[1], 0);

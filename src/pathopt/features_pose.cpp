@@ -118,16 +118,24 @@ PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int s
   declareFrame(2, support);
 }
 
-void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
-                                 Eigen::Ref<Eigen::MatrixXd> J) const {
+Eigen::Vector3d PlanarAcceleration::velocityChange(const Eigen::VectorXd& x,
+                                                   std::vector<Eigen::MatrixXd>& Jp) const {
   const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
   Eigen::Vector3d dv = Eigen::Vector3d::Zero();
-  std::vector<Eigen::MatrixXd> Jp(3);
+  Jp.assign(3, Eigen::MatrixXd());
   for (int k = 0; k < 3; ++k) {
     const auto& s = st(k, x);
     dv += c[k] * s.position(frame_);
     s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp[k]);
   }
+  return dv;
+}
+
+void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                                 Eigen::Ref<Eigen::MatrixXd> J) const {
+  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  std::vector<Eigen::MatrixXd> Jp;
+  const Eigen::Vector3d dv = velocityChange(x, Jp);
   const auto& s2 = st(2, x);
   const Eigen::Matrix3d& R = s2.rotation(support_);
   for (int i = 0; i < 2; ++i) {
