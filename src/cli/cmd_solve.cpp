@@ -86,9 +86,9 @@ int run(int argc, char** argv) {
   args.option("threads", &threads, "parallel bound solves (0 = all cores)", 0, 1024);
   args.option("steps-per-phase", &stepsPerPhase, "P3 slices per action phase", 2, 1000);
   args.option("phase-duration", &phaseDuration, "seconds per action phase", 0.01, 100);
-  args.option("p1-time-limit", &levelLimit[0], "wall seconds per P1 solve", 0.01, 1e5);
-  args.option("p2-time-limit", &levelLimit[1], "wall seconds per P2 solve", 0.01, 1e5);
-  args.option("p3-time-limit", &levelLimit[2], "wall seconds per P3 solve (it starts from its node's P2)", 0.01,
+  args.option("p1-time-limit", &levelLimit[0], "CPU seconds per P1 solve (of its thread)", 0.01, 1e5);
+  args.option("p2-time-limit", &levelLimit[1], "CPU seconds per P2 solve (of its thread)", 0.01, 1e5);
+  args.option("p3-time-limit", &levelLimit[2], "CPU seconds per P3 solve (of its thread; it starts from its node's P2)", 0.01,
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("p1-restarts", &poseRestarts,

@@ -249,15 +249,10 @@ SkeletonStep push(const std::string& pusher, const std::string& object, const st
 
 std::vector<ProgramCase> programCases() {
   std::vector<ProgramCase> out;
-  SceneSpec tray;
-  tray.tray = true;
-  SceneSpec two;
-  two.secondBall = true;
-  SceneSpec throwSpec;
-  throwSpec.target = true;
-  SceneSpec slideGoal;
-  slideGoal.secondBall = true;
-  slideGoal.goalBlock = true;
+  const SceneSpec tray = with({&SceneSpec::tray});
+  const SceneSpec two = with({&SceneSpec::secondBall});
+  const SceneSpec throwSpec = with({&SceneSpec::target});
+  const SceneSpec slideGoal = with({&SceneSpec::secondBall, &SceneSpec::goalBlock});
   out.push_back({"arm graspPlace", armScene(tray), {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}});
   out.push_back({"arm throwLand", armScene(throwSpec),
                  {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}});

@@ -22,18 +22,11 @@ struct Case {
 };
 
 std::vector<Case> cases() {
-  SceneSpec two;
-  two.secondBall = true;
-  SceneSpec throwSpec;
-  throwSpec.target = true;
-  SceneSpec tray;
-  tray.tray = true;
-  SceneSpec slideGoal;
-  slideGoal.secondBall = true;
-  slideGoal.goalBlock = true;
-  SceneSpec flyTarget;
-  flyTarget.secondBall = true;
-  flyTarget.target = true;
+  const SceneSpec tray = with({&SceneSpec::tray});
+  const SceneSpec two = with({&SceneSpec::secondBall});
+  const SceneSpec throwSpec = with({&SceneSpec::target});
+  const SceneSpec slideGoal = with({&SceneSpec::secondBall, &SceneSpec::goalBlock});
+  const SceneSpec flyTarget = with({&SceneSpec::secondBall, &SceneSpec::target});
   return {
       // A hit followed by another step: P2 holds the exchange on the keyframes as well
       // (slide: constant velocity, flight: a ballistic arc between them).

@@ -2,6 +2,7 @@
 // Scenes for the path-optimisation tests, built in C++: a 5-joint arm on a pedestal next to
 // a table, balls, a target box beyond the arm's reach, and skeleton helpers.
 
+#include <initializer_list>
 #include <string>
 
 #include "geometry/scene.hpp"
@@ -54,6 +55,13 @@ struct SceneSpec {
   bool goalBlock = false;     ///< "goal": a block standing on the table at (1.0, -0.25)
   bool standBall = false;     ///< "ball2" on a "stand" post at (0.75, -0.45), top at z = 0.8
 };
+
+/// A spec with the given flags set: with({&SceneSpec::secondBall, &SceneSpec::goalBlock}).
+inline SceneSpec with(std::initializer_list<bool SceneSpec::*> flags) {
+  SceneSpec s;
+  for (auto f : flags) s.*f = true;
+  return s;
+}
 
 inline Scene armScene(const SceneSpec& spec = {}) {
   Scene s;
