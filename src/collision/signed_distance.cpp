@@ -1,5 +1,6 @@
 #include "collision/signed_distance.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace corvid::collision {
@@ -32,6 +33,41 @@ DistanceResult frameDistance(const geometry::SceneState& s, int a, int b, const 
   r.pointA = c.pointA - sa.radius * c.normal;
   r.pointB = c.pointB + sb.radius * c.normal;
   r.coresOverlap = c.overlap;
+  return r;
+}
+
+DistanceResult pointShapeDistance(double radius, const Eigen::Vector3d& p,
+                                  const geometry::Shape& b, const geometry::Pose& Xb) {
+  using geometry::ShapeType;
+  if (b.type != ShapeType::kSphere && b.type != ShapeType::kCapsule && b.type != ShapeType::kSsBox)
+    return shapeDistance(geometry::Shape::sphere(radius),
+                         geometry::Pose(p, Eigen::Quaterniond::Identity()), b, Xb);
+  const Eigen::Matrix3d R = Xb.rot.toRotationMatrix();
+  const Eigen::Vector3d h = b.coreHalfExtents();
+  const Eigen::Vector3d u = R.transpose() * (p - Xb.pos);
+  const Eigen::Vector3d q = u.cwiseMax(-h).cwiseMin(h);
+  Eigen::Vector3d nLocal, wLocal = q;
+  double core;
+  const double gap = (u - q).norm();
+  if (gap > 1e-12) {
+    nLocal = (u - q) / gap;
+    core = gap;
+  } else {
+    // Inside the core box (or on it): the nearest face, depth negative.
+    int k = 0;
+    double depth = h[0] - std::abs(u[0]);
+    for (int i = 1; i < 3; ++i)
+      if (h[i] - std::abs(u[i]) < depth) depth = h[i] - std::abs(u[i]), k = i;
+    nLocal = Eigen::Vector3d::Unit(k) * (u[k] < 0 ? -1.0 : 1.0);
+    wLocal[k] = nLocal[k] * h[k];
+    core = -depth;
+  }
+  DistanceResult r;
+  r.normal = R * nLocal;
+  r.distance = core - radius - b.radius;
+  r.pointA = p - radius * r.normal;
+  r.pointB = Xb.pos + R * wLocal + b.radius * r.normal;
+  r.coresOverlap = core < 0;
   return r;
 }
 

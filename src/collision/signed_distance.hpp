@@ -33,6 +33,14 @@ DistanceResult shapeDistance(const geometry::Shape& a, const geometry::Pose& Xa,
 DistanceResult frameDistance(const geometry::SceneState& s, int a, int b,
                              const GjkOptions& opt = {});
 
+/// Signed distance of a sphere of radius `radius` centred at world point p to shape b at
+/// world pose Xb, with the same conventions as shapeDistance (the sphere is shape a; the
+/// normal points from b towards p). Closed form for sphere, capsule and box cores (the point's
+/// distance to a convex core is smooth outside it, unlike the distance of two boxes), GJK for
+/// the other cores.
+DistanceResult pointShapeDistance(double radius, const Eigen::Vector3d& p,
+                                  const geometry::Shape& b, const geometry::Pose& Xb);
+
 /// 1 x n Jacobian of the signed distance: normal^T (J_pA - J_pB) with the witness points
 /// held fixed on their bodies. Exact wherever the distance is differentiable (unique witness
 /// points, e.g. everywhere for strictly convex cores, and for positive radii also through

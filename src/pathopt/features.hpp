@@ -16,11 +16,18 @@ class ControlAcceleration : public PathTerm {
  public:
   bool isLinear() const override { return true; }
   ControlAcceleration(PathContext& ctx, int t, double weight);
+  /// The acceleration one slice after the last (t = numSlices), with the robot at rest from
+  /// there on, as before the first: sqrt(w dt) (q(t-2) - q(t-1)) / dt^2, which prices the
+  /// final velocity. Without it a path may end with its joints drifting at constant speed,
+  /// at no cost but the homing term's, and Newton steps along such ramps grow without bound.
+  static std::shared_ptr<ControlAcceleration> toRest(PathContext& ctx, int t, double weight);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
+  ControlAcceleration(PathContext& ctx, int t, double weight, std::vector<int> slices);
   double scale_, dt_;
+  std::vector<double> coeff_;  // per window slice
 };
 
 /// sqrt(12 w / T^3) * (q(t) - q(t-1)) over the robot joints, T the time between the slices:
@@ -200,6 +207,39 @@ class Distance : public PathTerm {
   int a_, b_;
   double sign_, offset_;
 };
+
+/// A vertex of a shape's core, in its frame's coordinates, kept clear of another frame's shape.
+struct ClearanceVertex {
+  int frame = -1;                                 ///< the frame whose core vertex this is
+  int other = -1;                                 ///< the frame it must stay clear of
+  Eigen::Vector3d local = Eigen::Vector3d::Zero(); ///< vertex in `frame`'s coordinates
+};
+
+/// Collision avoidance of two shapes whose cores both have corners (boxes, capsules), by
+/// vertices: row i is offset - sd_i <= 0, sd_i the signed distance from the sphere of
+/// `frame`'s radius at vertex i to `other`'s shape. A point's distance to a convex shape is
+/// smooth outside it, where the distance of two boxes is not: face on face, or along parallel
+/// edges, its witness points jump, and Ipopt cycles there (a box lifted off a table).
+class VertexClearance : public PathTerm {
+ public:
+  VertexClearance(PathContext& ctx, int t, int a, int b, std::vector<ClearanceVertex> vertices,
+                  double offset);
+  /// The numeric curvature over the rows whose multipliers matter only (a corner far from
+  /// the other shape carries a multiplier at the barrier's scale).
+  void addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                    Eigen::Ref<Eigen::MatrixXd> H) const override;
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  std::vector<ClearanceVertex> vertices_;
+  double offset_;
+  mutable std::vector<char> skip_;  // rows left out while the curvature is differenced
+};
+
+/// The corners of a shape's core in its frame (boxes: up to 8, fewer when an extent of the
+/// core is zero; capsules: the 2 segment ends); empty for every other shape.
+std::vector<Eigen::Vector3d> coreCorners(const geometry::Shape& shape);
 
 /// The point of frame `point` inside the box of `object` with margins (6 rows <= 0).
 class Inside : public PathTerm {

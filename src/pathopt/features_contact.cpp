@@ -97,6 +97,66 @@ void Distance::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& wei
   H.block(colOffset(0), colOffset(0), n, n) += w * (Jd.transpose() * P * Jd);
 }
 
+std::vector<Eigen::Vector3d> coreCorners(const geometry::Shape& shape) {
+  std::vector<Eigen::Vector3d> out;
+  if (shape.type != geometry::ShapeType::kSsBox && shape.type != geometry::ShapeType::kCapsule)
+    return out;
+  const Eigen::Vector3d h = shape.coreHalfExtents();
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(),
+                            (i & 4 ? 1 : -1) * h.z());
+    if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector3d& o) { return (o - c).norm() < 1e-9; }))
+      out.push_back(c);
+  }
+  if (out.size() < 2) out.clear();
+  return out;
+}
+
+VertexClearance::VertexClearance(PathContext& ctx, int t, int a, int b,
+                                 std::vector<ClearanceVertex> vertices, double offset)
+    : PathTerm(pairName(ctx, t, a, b, "corners"), "collision", ctx, {t},
+               static_cast<int>(vertices.size())),
+      vertices_(std::move(vertices)), offset_(offset) {
+  declareFrame(0, a);
+  declareFrame(0, b);
+}
+
+void VertexClearance::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                              Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s = st(0, x);
+  const auto& scene = s.scene();
+  Eigen::MatrixXd Jd;
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    const int row = static_cast<int>(i);
+    if (!skip_.empty() && skip_[i]) {
+      v[row] = 0;
+      continue;
+    }
+    const ClearanceVertex& c = vertices_[i];
+    const geometry::Pose X = s.pose(c.frame);
+    const collision::DistanceResult r = collision::pointShapeDistance(
+        scene.frame(c.frame).shape.radius, X.pos + X.rot * c.local, scene.frame(c.other).shape,
+        s.pose(c.other));
+    v[row] = offset_ - r.distance;
+    // The sphere's witness point moves with `frame`: rotations about the vertex move it
+    // along the sphere, orthogonal to the normal, so the distance Jacobian is the frame's.
+    collision::distanceJacobian(s, c.frame, c.other, r, Jd);
+    addBlock(J, row, 0, -Jd);
+  }
+}
+
+void VertexClearance::addCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                                   Eigen::Ref<Eigen::MatrixXd> H) const {
+  if (!numericCurvatureEnabled() || weights.size() == 0) return;
+  const double top = weights.cwiseAbs().maxCoeff();
+  if (top < 1e-9) return;
+  skip_.assign(vertices_.size(), 0);
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    skip_[i] = std::abs(weights[static_cast<int>(i)]) < std::max(1e-9, 1e-6 * top);
+  addNumericCurvature(x, weights, H);
+  skip_.clear();
+}
+
 Inside::Inside(PathContext& ctx, int t, int point, int object, double margin)
     : PathTerm(pairName(ctx, t, point, object, "inside"), "inside", ctx, {t}, 6), point_(point),
       object_(object) {

@@ -16,25 +16,34 @@ int blockStart(const geometry::Scene& s, int frame) {
 }  // namespace
 
 ControlAcceleration::ControlAcceleration(PathContext& ctx, int t, double weight)
-    : PathTerm("control@" + std::to_string(t), "control", ctx, {t - 2, t - 1, t},
+    : ControlAcceleration(ctx, t, weight, {t - 2, t - 1, t}) {}
+
+ControlAcceleration::ControlAcceleration(PathContext& ctx, int t, double weight,
+                                         std::vector<int> slices)
+    : PathTerm("control@" + std::to_string(t), "control", ctx, slices,
                static_cast<int>(ctx.model().robotQ.size())) {
   dt_ = ctx.layout().dt;
   scale_ = std::sqrt(weight * dt_) / (dt_ * dt_);
-  for (int k = 0; k < 3; ++k) declareQ(k, ctx.model().robotQ);
+  coeff_ = slices.size() == 3 ? std::vector<double>{1.0, -2.0, 1.0} : std::vector<double>{1.0, -1.0};
+  for (int k = 0; k < numSlices(); ++k) declareQ(k, ctx.model().robotQ);
 }
 
+std::shared_ptr<ControlAcceleration> ControlAcceleration::toRest(PathContext& ctx, int t,
+                                                                 double weight) {
+  return std::shared_ptr<ControlAcceleration>(
+      new ControlAcceleration(ctx, t, weight, {t - 2, t - 1}));
+}
 
 void ControlAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                                   Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& rq = ctx_.model().robotQ;
-  const double c[3] = {1.0, -2.0, 1.0};
   v.setZero();
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < numSlices(); ++k) {
     const Eigen::VectorXd& q = st(k, x).q();
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rq.size(), q.size());
     for (size_t i = 0; i < rq.size(); ++i) {
-      v[i] += scale_ * c[k] * q[rq[i]];
-      M(i, rq[i]) = scale_ * c[k];
+      v[i] += scale_ * coeff_[k] * q[rq[i]];
+      M(i, rq[i]) = scale_ * coeff_[k];
     }
     addBlock(J, 0, k, M);
   }

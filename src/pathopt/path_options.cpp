@@ -17,6 +17,8 @@ std::string PathOptions::validate() const {
       !(regularisationWeight >= 0)) out << "cost weights must be >= 0. ";
   if (!(collisionCandidateDistance >= collisionMargin))
     out << "collisionCandidateDistance must be at least collisionMargin. ";
+  if (!(collisionVertexSlack >= 0)) out << "collisionVertexSlack must be >= 0. ";
+  if (!(collisionCornerDistance >= 0)) out << "collisionCornerDistance must be >= 0. ";
   if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";

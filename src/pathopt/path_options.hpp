@@ -42,6 +42,21 @@ struct PathOptions {
   double collisionMargin = 0.0;    ///< m
   /// Pairs enter the program when their distance at the initial guess is below this (m).
   double collisionCandidateDistance = 0.15;
+  /// In P3, pairs of shapes whose cores both have corners (boxes, capsules) are kept apart
+  /// by the clearance of each core corner near the other shape (one smooth row per corner)
+  /// instead of by their distance, whose gradient jumps when faces or edges lie parallel (a
+  /// box lifted off a table: Ipopt cycled there). Their whole-shape distance stays a row,
+  /// relaxed by collisionVertexSlack (m), so that crossing edges, which no corner sees,
+  /// still cannot pass through each other. P1 and P2 keep the exact distance: their solves
+  /// start from arbitrary points (restarts, contact-side guides) and, with corner rows, let
+  /// a held stick's tip pass through the table plate, whose core is flat (RSS'18 p1).
+  bool collisionVertexRows = true;
+  double collisionVertexSlack = 3e-3;
+  /// A corner gets its row when it is nearer than this to the other shape at the initial
+  /// guess (m). Measured on the grasp-place benchmark: 0.02 m gave 26 / 23 / 47 P3
+  /// iterations at 10 / 20 / 40 slices per phase, 0.15 m 28 / 34 / 65 at 1.8x the cost per
+  /// iteration (more rows in the KKT system).
+  double collisionCornerDistance = 0.02;
   bool jointLimits = true;  ///< robot joint limits as variable bounds
 
   // --- solving -------------------------------------------------------------------------

@@ -92,6 +92,7 @@ struct PathProblem::Impl {
   void addModeTerms();
   void addEffectTerms();
   void addCollisionTerms();
+  void addCollisionPair(int t, const geometry::SceneState& st, int a, int b);
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
   std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
   bool projectableToP1(const ConstraintEffect& c) const;
@@ -188,6 +189,9 @@ void PathProblem::Impl::addCosts() {
       add(std::make_shared<internal::Homing>(*ctx, t, options.homingWeight, duration),
           TermKind::kCost);
   }
+  if (isP3())
+    add(internal::ControlAcceleration::toRest(*ctx, layout.numSlices, options.accelerationWeight),
+        TermKind::kCost);
 }
 
 void PathProblem::Impl::addModeTerms() {
@@ -421,11 +425,47 @@ void PathProblem::Impl::addCollisionTerms() {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       if (touching.count({std::min(ra, rb), std::max(ra, rb)})) continue;
       if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) continue;
-      add(std::make_shared<internal::Distance>(*ctx, t, a, b, -1.0, options.collisionMargin,
-                                               "collision"),
-          TermKind::kInequality, false);
+      addCollisionPair(t, st, a, b);
     }
   }
+}
+
+void PathProblem::Impl::addCollisionPair(int t, const geometry::SceneState& st, int a, int b) {
+  std::vector<internal::ClearanceVertex> corners;
+  if (options.collisionVertexRows && isP3()) {
+    const auto& cfg = ctx->config(t);
+    const auto ca = internal::coreCorners(cfg.frame(a).shape);
+    const auto cb = internal::coreCorners(cfg.frame(b).shape);
+    if (!ca.empty() && !cb.empty()) {
+      // Only corners near the other shape at the initial guess get a row (each row adds to
+      // the KKT system); a corner that comes closer during the solve meets the relaxed
+      // distance row.
+      auto keep = [&](int f, int g, const std::vector<Eigen::Vector3d>& local) {
+        const geometry::Pose X = st.pose(f);
+        const auto sphere = geometry::Shape::sphere(cfg.frame(f).shape.radius);
+        for (const auto& c : local) {
+          const geometry::Pose at(X.pos + X.rot * c, Eigen::Quaterniond::Identity());
+          if (collision::shapeDistance(sphere, at, cfg.frame(g).shape, st.pose(g)).distance <
+              options.collisionCornerDistance)
+            corners.push_back({f, g, c});
+        }
+      };
+      keep(a, b, ca);
+      keep(b, a, cb);
+      if (!corners.empty())
+        add(std::make_shared<internal::VertexClearance>(*ctx, t, a, b, std::move(corners),
+                                                        options.collisionMargin),
+            TermKind::kInequality, false);
+      add(std::make_shared<internal::Distance>(*ctx, t, a, b, -1.0,
+                                               options.collisionMargin - options.collisionVertexSlack,
+                                               "collision"),
+          TermKind::kInequality, false);
+      return;
+    }
+  }
+  add(std::make_shared<internal::Distance>(*ctx, t, a, b, -1.0, options.collisionMargin,
+                                           "collision"),
+      TermKind::kInequality, false);
 }
 
 void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* coarseX,

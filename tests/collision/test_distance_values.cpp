@@ -223,6 +223,30 @@ TEST(DistanceValues, TouchingAndPenetratingSsBoxes) {
   expectConsistent(r);
 }
 
+// The closed forms of pointShapeDistance (sphere, capsule and box cores) against the general
+// query with a sphere at the point, outside and inside the shapes; cylinders and meshes take
+// the general query itself.
+TEST(DistanceValues, PointDistanceMatchesTheSphereQueryForEveryShape) {
+  std::mt19937 rng(5);
+  int inside = 0, outside = 0;
+  for (const auto& [name, shape] : testing::allShapes()) {
+    for (int i = 0; i < 300; ++i) {
+      const Pose Xb(randomVec(rng, 0.2), randomQuat(rng));
+      const double radius = i % 3 == 0 ? 0.0 : 0.02;
+      const Eigen::Vector3d p = Xb.pos + randomVec(rng, i % 2 ? 0.2 : 0.05);
+      const DistanceResult q = pointShapeDistance(radius, p, shape, Xb);
+      const DistanceResult g = shapeDistance(Shape::sphere(radius), Pose(p, Eigen::Quaterniond::Identity()), shape, Xb);
+      (q.coresOverlap ? inside : outside)++;
+      EXPECT_NEAR(q.distance, g.distance, 1e-9) << name << " " << i;
+      EXPECT_EQ(q.coresOverlap, g.coresOverlap) << name << " " << i;
+      if (!q.coresOverlap) EXPECT_LT((q.normal - g.normal).norm(), 1e-6) << name << " " << i;
+      expectConsistent(q);
+    }
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(outside, 500);
+}
+
 TEST(DistanceValues, DegenerateInputsGiveFiniteResults) {
   // Coincident sphere centres: cores (points) coincide, depth = both radii.
   DistanceResult r = shapeDistance(Shape::sphere(0.1), Pose(), Shape::sphere(0.05), Pose());

@@ -6,7 +6,9 @@
 
 #include <random>
 
+#include "io/scene_loader.hpp"
 #include "optim/finite_difference.hpp"
+#include "optim/solver.hpp"
 #include "pathopt/path_problem.hpp"
 #include "test_scenes.hpp"
 
@@ -91,6 +93,35 @@ TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
   for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
                         "inside", "above", "collision", "push"})
     EXPECT_TRUE(groups.count(g)) << g;
+}
+
+// Box pairs (the two-arm robot's wrist boxes, the box, the table, the tray) get corner rows
+// in P3, next to their relaxed distance rows; both match finite differences.
+TEST(Features, CornerRowsOfBoxPairsMatchFiniteDifferences) {
+  const Scene scene =
+      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
+  PathOptions o;
+  o.slicesPerPhase = 4;
+  o.collisionCornerDistance = 0.15;
+  auto corners = [](const PathProblem& pp) {
+    int n = 0;
+    for (const auto& t : pp.problem().terms()) n += t.term->name().rfind("corners:", 0) == 0;
+    return n;
+  };
+  // P1 and P2 keep the exact distance (their solves start anywhere and can pass a corner
+  // through a plate); P3 starts from a collision-free P2.
+  PathProblem coarse(scene, sk, BoundLevel::kSequence, o);
+  EXPECT_EQ(corners(coarse), 0);
+  const optim::SolverResult p2 = optim::solve(coarse.problem(), coarse.initialGuess(), o.solver);
+  PathProblem pp(scene, sk, BoundLevel::kPath, o, &coarse, &p2.x);
+  EXPECT_GT(corners(pp), 10);
+  for (unsigned seed : {9u, 10u}) {
+    const Eigen::VectorXd x = jitter(pp.initialGuess(), 0.02, seed);
+    checkEveryTerm(pp, x, "two-arm P3");
+    const optim::JacobianCheck all = optim::checkProblem(pp.problem(), x, 1e-6, 2e-4);
+    EXPECT_TRUE(all.ok) << all.report();
+  }
 }
 
 TEST(Features, ContactSideGuidesMatchFiniteDifferencesAndGoRoundTheObject) {

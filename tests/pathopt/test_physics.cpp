@@ -180,6 +180,10 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
       EXPECT_LE(inBox.cwiseAbs().maxCoeff(), 0.04 - 0.02 + 1e-4);
       EXPECT_EQ(r.slices[g].modes[box], "stable:gripperR");
       EXPECT_EQ(r.slices[g - 1].modes[box], "stable:world");
+      // The path ends at rest (the control cost runs one slice past the end): without that
+      // term the gripper still moves at 0.18 m/s at the last slice.
+      const std::size_t T = r.slices.size();
+      EXPECT_LT((r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt, 0.05);
     }
   }
 }
