@@ -150,7 +150,10 @@ class WorldAcceleration : public PathTerm {
 };
 
 /// Velocity change of `frame` across slice t in the plane of `support` (2 rows, m/s):
-/// frictionless constant-velocity sliding.
+/// frictionless constant-velocity sliding. On the full path (P3) the velocities are
+/// backward differences with step dt, (p(t) - 2 p(t-1) + p(t-2)) / dt; on keyframes (P2)
+/// the slices' own time gaps T1 = time(t-1) - time(t-2), T2 = time(t) - time(t-1) give
+/// (p(t) - p(t-1)) / T2 - (p(t-1) - p(t-2)) / T1: one slide keeps one velocity across them.
 class PlanarAcceleration : public PathTerm {
  public:
   PlanarAcceleration(PathContext& ctx, int t, int frame, int support);
@@ -160,11 +163,11 @@ class PlanarAcceleration : public PathTerm {
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
-  /// (p(t) - 2 p(t-1) + p(t-2)) / dt of the frame's world position, and the position
-  /// Jacobian of each window slice.
+  /// sum_k c_k p(slice k) of the frame's world position, and the position Jacobian of each
+  /// window slice.
   Eigen::Vector3d velocityChange(const Eigen::VectorXd& x, std::vector<Eigen::MatrixXd>& Jp) const;
   int frame_, support_;
-  double dt_;
+  double c_[3];  ///< coefficients of p(t-2), p(t-1), p(t) in the velocity change (1/s)
 };
 
 /// Second difference of one q entry of `frame`'s joint over t-2..t, divided by dt (rad/s).

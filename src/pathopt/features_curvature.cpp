@@ -141,7 +141,7 @@ bool WorldAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen:
 
 bool PlanarAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
                                            HRef H) const {
-  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  const double* c = c_;
   std::vector<Eigen::MatrixXd> Jp;
   const Eigen::Vector3d dv = velocityChange(x, Jp);
   // L = m . dv with m = R_support (w0, w1, 0), a vector fixed on the support at slice t.

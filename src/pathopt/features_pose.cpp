@@ -113,14 +113,28 @@ void WorldAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vect
 
 PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int support)
     : PathTerm(at(ctx, t, frame, "slide"), "dynamics", ctx, {t - 2, t - 1, t}, 2),
-      frame_(frame), support_(support), dt_(ctx.layout().dt) {
+      frame_(frame), support_(support) {
+  if (ctx.layout().level == BoundLevel::kPath) {
+    const double dt = ctx.layout().dt;
+    c_[0] = 1.0 / dt;
+    c_[1] = -2.0 / dt;
+    c_[2] = 1.0 / dt;
+  } else {
+    const double T1 = ctx.time(t - 1) - ctx.time(t - 2), T2 = ctx.time(t) - ctx.time(t - 1);
+    if (!(T1 > 0 && T2 > 0))
+      throw std::logic_error("PlanarAcceleration: slices " + std::to_string(t - 2) + ".." +
+                             std::to_string(t) + " are not in time order");
+    c_[0] = 1.0 / T1;
+    c_[1] = -1.0 / T1 - 1.0 / T2;
+    c_[2] = 1.0 / T2;
+  }
   for (int k = 0; k < 3; ++k) declareFrame(k, frame);
   declareFrame(2, support);
 }
 
 Eigen::Vector3d PlanarAcceleration::velocityChange(const Eigen::VectorXd& x,
                                                    std::vector<Eigen::MatrixXd>& Jp) const {
-  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  const double* c = c_;
   Eigen::Vector3d dv = Eigen::Vector3d::Zero();
   Jp.assign(3, Eigen::MatrixXd());
   for (int k = 0; k < 3; ++k) {
@@ -133,7 +147,7 @@ Eigen::Vector3d PlanarAcceleration::velocityChange(const Eigen::VectorXd& x,
 
 void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                                  Eigen::Ref<Eigen::MatrixXd> J) const {
-  const double c[3] = {1.0 / dt_, -2.0 / dt_, 1.0 / dt_};
+  const double* c = c_;
   std::vector<Eigen::MatrixXd> Jp;
   const Eigen::Vector3d dv = velocityChange(x, Jp);
   const auto& s2 = st(2, x);

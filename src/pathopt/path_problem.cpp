@@ -59,13 +59,17 @@ struct PathProblem::Impl {
   }
   bool isP3() const { return layout.level == BoundLevel::kPath; }
 
-  /// Steps whose impulse involves frame f at slice t.
+  /// True when an impulse at slice t involves frame f or a part rigidly joined to it (a
+  /// sliding hook whose tip strikes: the hook's velocity changes there).
   bool impulseAt(int t, int f) const {
+    if (t < 0) return false;
+    const auto& cfg = model.configs[layout.epoch[t]];
     for (int j = 0; j < model.numSteps; ++j) {
       if (layout.switchSlice[j] != t) continue;
       for (const auto& c : model.constraints[j])
-        if (c.predicate == Predicate::kImpulse && (c.frames[0] == f || c.frames[1] == f))
-          return true;
+        if (c.predicate == Predicate::kImpulse)
+          for (int k = 0; k < 2; ++k)
+            if (c.frames[k] == f || cfg.bodyRoot(c.frames[k]) == f) return true;
     }
     return false;
   }
@@ -255,14 +259,24 @@ void PathProblem::Impl::addModeTerms() {
           break;
         }
         case ModeKind::kSlide: {
+          // A slide is translational, like a flight: the object keeps its orientation (the
+          // impulse's torque is not modelled). A free yaw let P2 turn a struck hook by 90
+          // degrees about its origin with a zero impulse, and P3 spin it in one slice.
           if (created) {
+            add(std::make_shared<internal::RotationHold>(*ctx, t, f), TermKind::kEquality);
             if (!isP3())
               add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
-          } else if (held && isP3() && !impulse) {
-            add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
+          } else if (held) {
+            add(std::make_shared<internal::JointHold>(*ctx, t, f, std::vector<int>{2}),
                 TermKind::kEquality);
-            if (jointIn(t - 2, f, m.generation))
-              add(std::make_shared<internal::JointAcceleration>(*ctx, t, f, 2), TermKind::kEquality);
+            // P3: constant velocity slice by slice. P2: one velocity over the slide's
+            // keyframes after the one that started it, except across an impulse (a
+            // sliding striker or a second hit changes it there; P2 does not model that).
+            const bool keyframes = !isP3() && jointIn(t - 2, f, m.generation) &&
+                                   !impulseAt(t - 1, f);
+            if ((isP3() || keyframes) && !impulse)
+              add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
+                  TermKind::kEquality);
           }
           break;
         }
@@ -514,14 +528,19 @@ ContactSeed PathProblem::contactSeed(int k, int n) const {
     const auto& sh = I.scene->frame(f).shape;
     return 0.5 * sh.size.minCoeff();
   };
-  auto pull = [&](int striker, int object, int slice) {
+  auto pull = [&](int striker, int object, int slice, bool struck = false) {
     const Eigen::Vector3d p = s0.position(object);
     Eigen::Vector3d toRobot = base - p;
     toRobot.z() = 0;
     const double phi = std::atan2(toRobot.y(), toRobot.x()) + offset;
     const Eigen::Vector3d d(std::cos(phi), std::sin(phi), 0);
-    const Eigen::Vector3d target = p - (0.5 * I.scene->frame(object).shape.size.maxCoeff() +
-                                        extent(striker) + 0.01) * d;
+    // A struck object: its half extent along d (its box's support distance), not its
+    // largest, so a long stick lying across d is struck 1 cm behind its side, not 0.4 m
+    // behind its centre.
+    const Eigen::Vector3d dl = s0.rotation(object).transpose() * d;
+    const auto& size = I.scene->frame(object).shape.size;
+    const double along = struck ? 0.5 * size.cwiseProduct(dl.cwiseAbs()).sum() : 0.5 * size.maxCoeff();
+    const Eigen::Vector3d target = p - (along + extent(striker) + 0.01) * d;
     for (int t : {slice - 1, slice})
       if (t >= 0) seed.guides.push_back({striker, t, target});
     return phi;
@@ -530,7 +549,8 @@ ContactSeed PathProblem::contactSeed(int k, int n) const {
     const int s = I.layout.switchSlice[j];
     if (s < 0) continue;
     for (const auto& c : I.model.constraints[j])
-      if (c.predicate == Predicate::kImpulse && I.impulseWindow(c)) pull(c.frames[0], c.frames[1], s);
+      if (c.predicate == Predicate::kImpulse && I.impulseWindow(c))
+        pull(c.frames[0], c.frames[1], s, true);
     if (I.pushAngleVars[j] < 0) continue;
     for (int f = 0; f < I.scene->numFrames(); ++f) {
       const FrameMode& fm = I.model.modes[j + 1][f];

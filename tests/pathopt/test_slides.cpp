@@ -1,0 +1,107 @@
+// Slides after a hit: translational (the struck object keeps its orientation, as in flight)
+// and, on the P2 keyframes, one velocity from the hit to the end of the slide.
+
+#include <gtest/gtest.h>
+
+#include "optim/problem.hpp"
+#include "pathopt/bound.hpp"
+#include "pathopt/path_problem.hpp"
+#include "test_scenes.hpp"
+
+namespace corvid::pathopt {
+namespace {
+
+using namespace testing;
+
+/// The held ball strikes ball2, which slides on the table while the gripper puts the ball
+/// down, and arrives at the goal block.
+struct HitSlideThenPlace {
+  Scene scene = armScene(with({&SceneSpec::secondBall, &SceneSpec::goalBlock}));
+  Skeleton skeleton{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
+                     place("gripper", "ball", "table"), land("ball2", "goal")}};
+};
+
+PathOptions testOptions() {
+  PathOptions o;
+  o.slicesPerPhase = 10;
+  return o;
+}
+
+double equalityViolation(const PathProblem& pp, const Eigen::VectorXd& x) {
+  optim::Evaluation e;
+  pp.problem().evaluate(x, e);
+  return e.equality.value.cwiseAbs().sum();
+}
+
+/// Turns ball2 by `angle` about the vertical in every slice where it slides (its planar
+/// joint's yaw), i.e. a spin it picked up at the hit.
+Eigen::VectorXd turnSlidingBall(const PathProblem& pp, Eigen::VectorXd x, double angle, int* turned) {
+  *turned = 0;
+  const auto& p = pp.problem();
+  for (int i = 0; i < p.numVariables(); ++i) {
+    const std::string& n = p.variableName(i);
+    if (n.rfind("ball2", 0) == 0 && n.find(".phi@") != std::string::npos) {
+      x[i] += angle;
+      ++*turned;
+    }
+  }
+  return x;
+}
+
+TEST(PhysicsSlides, StruckObjectCannotTurnAtTheHit) {
+  const HitSlideThenPlace c;
+  for (BoundLevel level : {BoundLevel::kSequence, BoundLevel::kPath}) {
+    PathProblem pp(c.scene, c.skeleton, level, testOptions());
+    const Eigen::VectorXd x = pp.initialGuess();
+    int turned = 0;
+    const Eigen::VectorXd y = turnSlidingBall(pp, x, 0.3, &turned);
+    ASSERT_GT(turned, 1) << "ball2 slides over several slices";
+    // The same turn in every sliding slice: a constant yaw rate (the old P3 model) and free
+    // keyframe yaws (the old P2 model) both allowed it; the rotation hold at the hit does not.
+    EXPECT_GT(equalityViolation(pp, y) - equalityViolation(pp, x), 0.1)
+        << "level " << static_cast<int>(level);
+  }
+}
+
+TEST(PhysicsSlides, SequenceBoundKeepsOneSlideVelocityAcrossKeyframes) {
+  const HitSlideThenPlace c;
+  const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kSequence, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int b = c.scene.index("ball2");
+  // P2 slices: 2j before and 2j + 1 after step j's switch. ball2 slides from the hit
+  // (slice 3) over the place (slices 4, 5) to its arrival (slice 6).
+  ASSERT_EQ(r.slices[3].modes[b], "slide:table");
+  ASSERT_EQ(r.slices[6].modes[b], "slide:table");
+  auto velocity = [&](int t) {
+    return Eigen::Vector3d((r.slices[t].poses[b].pos - r.slices[t - 1].poses[b].pos) /
+                           (r.slices[t].time - r.slices[t - 1].time));
+  };
+  const Eigen::Vector3d v = velocity(4);
+  EXPECT_GT(v.norm(), 0.05) << "ball2 must be struck";
+  for (int t = 5; t <= 6; ++t)
+    EXPECT_LT((velocity(t) - v).norm(), 1e-3 * v.norm()) << "keyframe " << t << ": "
+                                                         << velocity(t).transpose() << " vs "
+                                                         << v.transpose();
+  for (int t = 3; t <= 6; ++t)
+    EXPECT_LT(r.slices[t].poses[b].rot.angularDistance(r.slices[0].poses[b].rot), 1e-6)
+        << "keyframe " << t;
+}
+
+TEST(PhysicsSlides, PathBoundSlidesWithoutTurning) {
+  const HitSlideThenPlace c;
+  const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kPath, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int b = c.scene.index("ball2");
+  const int s = r.switchSlices[1];
+  const Eigen::Vector3d v0 = (r.slices[s].poses[b].pos - r.slices[s - 1].poses[b].pos) / r.dt;
+  EXPECT_GT(v0.norm(), 0.05);
+  for (int t = s; t < static_cast<int>(r.slices.size()); ++t) {
+    const Eigen::Vector3d v = (r.slices[t].poses[b].pos - r.slices[t - 1].poses[b].pos) / r.dt;
+    EXPECT_LT((v - v0).norm(), 1e-4) << "constant velocity at slice " << t;
+    EXPECT_LT(r.slices[t].poses[b].rot.angularDistance(r.slices[0].poses[b].rot), 1e-6)
+        << "slice " << t;
+  }
+}
+
+}  // namespace
+}  // namespace corvid::pathopt
