@@ -98,6 +98,12 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
   optim::SolverOptions so = o.solver;
   so.timeLimit = timeLimit;
   if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
+  if (pp.level() == BoundLevel::kPath && o.pathBoundPush > 0) {
+    // A warm start: Ipopt's default moves every start 1 % off its bounds (joint limits,
+    // the slacks of active inequalities), which breaks the P2 point's equalities.
+    const std::string v = std::to_string(o.pathBoundPush);
+    so.ipoptOptions.insert(so.ipoptOptions.begin(), {{"bound_push", v}, {"bound_frac", v}});
+  }
   const optim::SolverResult sr = optim::solve(pp.problem(), x0, so);
   r.status = fromSolver(sr.status);
   r.message = sr.message;

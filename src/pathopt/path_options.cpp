@@ -19,6 +19,7 @@ std::string PathOptions::validate() const {
     out << "collisionCandidateDistance must be at least collisionMargin. ";
   if (!(collisionVertexSlack >= 0)) out << "collisionVertexSlack must be >= 0. ";
   if (!(collisionCornerDistance >= 0)) out << "collisionCornerDistance must be >= 0. ";
+  if (!(pathBoundPush >= 0 && pathBoundPush < 0.5)) out << "pathBoundPush must be in [0, 0.5). ";
   if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";

@@ -60,6 +60,12 @@ struct PathOptions {
   bool jointLimits = true;  ///< robot joint limits as variable bounds
 
   // --- solving -------------------------------------------------------------------------
+  /// P3 starts from its P2 point, which sits on active bounds and inequalities: Ipopt's
+  /// bound_push and bound_frac (how far a start is moved into the interior, 1e-2 by default)
+  /// are set to this for P3 solves (0: Ipopt's default). Measured on the grasp-place
+  /// benchmark: 19 / 24 / 27 / 35 iterations at 10 / 20 / 30 / 40 slices per phase, against
+  /// 26 / 23 / 36 / 63 with the default.
+  double pathBoundPush = 1e-4;
   /// A bound is feasible when its total violation (sum |h| + sum max(0, g)) is below this.
   double feasibilityTolerance = 1e-3;
   /// Limit per bound solve in CPU seconds of the solving thread (P3 with its P2

@@ -184,6 +184,10 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
       // term the gripper still moves at 0.18 m/s at the last slice.
       const std::size_t T = r.slices.size();
       EXPECT_LT((r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt, 0.05);
+      // No cycling where the lifted box sits face on face with the table (corner rows) and
+      // no slide away from the P2 start (bound push): 35 with the P2 it solves first, 160
+      // without either.
+      EXPECT_LT(r.iterations, 50) << r.briefReport();
     }
   }
 }
