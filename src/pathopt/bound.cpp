@@ -148,9 +148,14 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
     // Contact sides: a guided first solve puts the striker (pusher) on one side of its
     // object, then the bound's own program is solved from there.
     int total = r.iterations;
-    for (int k = 0; k < options.contactSides; ++k) {
+    // With pushEndOnSides, per side a long pusher first meets its object end-on, then side-on.
+    const int variants = options.pushEndOnSides ? 2 : 1;
+    for (int a = 0; a < variants * options.contactSides; ++a) {
+      const int k = a / variants;
+      const bool endOn = variants == 2 && a % 2 == 0;
       if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
-      const ContactSeed seed = pp.contactSeed(k, options.contactSides);
+      const ContactSeed seed = pp.contactSeed(k, options.contactSides, endOn);
+      if (endOn && seed.guides.empty()) continue;
       if (seed.guides.empty()) break;
       PathProblem guided(scene, skeleton, level, options, coarse, coarseX);
       guided.addGuides(seed, 1e4);
@@ -174,7 +179,7 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       if (ra.feasible || ra.equalityViolation + ra.inequalityViolation <
                              r.equalityViolation + r.inequalityViolation) {
         r = std::move(ra);
-        r.message += " (contact side " + std::to_string(k) + ")";
+        r.message += " (contact side " + std::to_string(k) + (endOn ? ", end-on)" : ")");
       }
       r.iterations = total;
       if (r.feasible) return r;

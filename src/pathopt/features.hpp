@@ -5,6 +5,8 @@
 /// positions are world positions of frame origins; rotations are world quaternions and a
 /// rotation difference is vec(qa^* qb) (half the rotation vector for small angles).
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "pathopt/path_term.hpp"
@@ -277,13 +279,13 @@ struct PushDirection {
 PushDirection pushDirection(const geometry::SceneState& s, int support, double theta);
 
 /// Straight-line push of Y by X at t along the push direction d (angle variable
-/// `angleVar` on `support`): the contact normal (from Y to X) has no component across d
-/// (equality) and points against d (inequality c . d <= 0). `inequality` selects which of
-/// the two rows this term holds.
+/// `angleVar` on `support`): the contact normal c (from Y to X) has no component across d
+/// (equality) and points against d within `cone` radians of -d (inequality
+/// c . d + cos(cone) <= 0). `inequality` selects which of the two rows this term holds.
 class PushNormal : public PathTerm {
  public:
   PushNormal(PathContext& ctx, int t, int pusher, int object, int support, int angleVar,
-             bool inequality);
+             bool inequality, double cone = M_PI / 2);
   bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                          Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
@@ -292,6 +294,7 @@ class PushNormal : public PathTerm {
  private:
   int x_, y_, support_;
   bool inequality_;
+  double offset_;  ///< cos(cone) on the inequality row
 };
 
 /// Motion of Y from t-1 to t along the push direction only: displacement across it
@@ -309,18 +312,21 @@ class PushLine : public PathTerm {
   bool inequality_;
 };
 
-/// sqrt(w) * (p_frame(t) - target) (3 rows, cost): pulls a frame towards a point. Only the
-/// guided restarts of solveBound use it, as a temporary aid to reach a basin (e.g. a
-/// striker on the far side of its target); no bound's own program contains it.
+/// sqrt(w) * (p_frame(t, local) - p_relativeTo(t) - target) (3 rows, cost): pulls the
+/// point `local` of a frame towards a world point (relativeTo = -1), or towards an offset
+/// (world axes) from another frame's origin. Only the guided restarts of solveBound use
+/// it, as a temporary aid to reach a basin (e.g. a striker on the far side of its target);
+/// no bound's own program contains it.
 class PositionGuide : public PathTerm {
  public:
-  PositionGuide(PathContext& ctx, int t, int frame, const Eigen::Vector3d& target, double weight);
+  PositionGuide(PathContext& ctx, int t, int frame, const Eigen::Vector3d& target, double weight,
+                const Eigen::Vector3d& local = Eigen::Vector3d::Zero(), int relativeTo = -1);
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
-  int frame_;
-  Eigen::Vector3d target_;
+  int frame_, relativeTo_;
+  Eigen::Vector3d target_, local_;
   double scale_;
 };
 

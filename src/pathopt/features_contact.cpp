@@ -239,10 +239,11 @@ PushDirection pushDirection(const geometry::SceneState& s, int support, double t
 }
 
 PushNormal::PushNormal(PathContext& ctx, int t, int pusher, int object, int support,
-                       int angleVar, bool inequality)
+                       int angleVar, bool inequality, double cone)
     : PathTerm(pairName(ctx, t, pusher, object, inequality ? "pushSide" : "pushAlign"), "push",
                ctx, {t}, 1, {angleVar}),
-      x_(pusher), y_(object), support_(support), inequality_(inequality) {
+      x_(pusher), y_(object), support_(support), inequality_(inequality),
+      offset_(inequality && cone < M_PI / 2 ? std::cos(cone) : 0.0) {
   declareFrame(0, pusher);
   declareFrame(0, object);
   declareFrame(0, support);
@@ -256,7 +257,7 @@ void PushNormal::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v
   const Eigen::MatrixXd Jn = normalJacobian(s, x_, y_);
   const PushDirection d = pushDirection(s, support_, x[variables()[extraCol(0)]]);
   const Eigen::Vector3d& axis = inequality_ ? d.along : d.across;
-  v[0] = r.normal.dot(axis);
+  v[0] = r.normal.dot(axis) + offset_;
   addBlock(J, 0, 0, axis.transpose() * Jn + r.normal.transpose() * (inequality_ ? d.Jalong : d.Jacross));
   J(0, extraCol(0)) += r.normal.dot(inequality_ ? d.dAlong : d.dAcross);
 }
@@ -289,18 +290,28 @@ void PushLine::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
 }
 
 PositionGuide::PositionGuide(PathContext& ctx, int t, int frame, const Eigen::Vector3d& target,
-                             double weight)
-    : PathTerm(pairName(ctx, t, frame, frame, "guide"), "guide", ctx, {t}, 3), frame_(frame),
-      target_(target), scale_(std::sqrt(weight)) {
+                             double weight, const Eigen::Vector3d& local, int relativeTo)
+    : PathTerm(pairName(ctx, t, frame, relativeTo >= 0 ? relativeTo : frame, "guide"), "guide",
+               ctx, {t}, 3),
+      frame_(frame), relativeTo_(relativeTo), target_(target), local_(local),
+      scale_(std::sqrt(weight)) {
   declareFrame(0, frame);
+  if (relativeTo >= 0) declareFrame(0, relativeTo);
 }
 
 void PositionGuide::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                             Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& s = st(0, x);
-  v = scale_ * (s.position(frame_) - target_);
+  Eigen::Vector3d p = s.position(frame_, local_) - target_;
   Eigen::MatrixXd Jp;
-  s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp);
+  s.jacobianPosition(frame_, local_, Jp);
+  if (relativeTo_ >= 0) {
+    p -= s.position(relativeTo_);
+    Eigen::MatrixXd Jr;
+    s.jacobianPosition(relativeTo_, Eigen::Vector3d::Zero(), Jr);
+    Jp -= Jr;
+  }
+  v = scale_ * p;
   addBlock(J, 0, 0, scale_ * Jp);
 }
 

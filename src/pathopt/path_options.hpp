@@ -3,6 +3,7 @@
 /// Settings of the path problem and of its bounds P1-P3 (seed Sec. IV-V), with defaults and
 /// a validator. Units are SI: metres, seconds, kilograms, radians.
 
+#include <cmath>
 #include <string>
 
 #include "optim/solver.hpp"
@@ -24,6 +25,15 @@ struct PathOptions {
   double gravity = 9.81;  ///< m/s^2, along -z of the world
   double insideMargin = 0.02;  ///< inside: margin to every face of the object's box (m)
   double aboveMargin = 0.02;   ///< above: margin to every edge of the support's top (m)
+  /// push: largest angle (rad) between the contact normal (from the pushed object to the
+  /// pusher) and the backward push direction -d, in the vertical plane through d: the
+  /// pusher must touch the object from behind, not from above (a normal along the support's
+  /// normal satisfies "no component across d" for every d and pushes nothing). In [0, pi/2];
+  /// pi/2 (the default) only asks c . d <= 0, the model until now, under which every
+  /// feasible push of the RSS'18 puzzles touches its ball from above at 50-90 degrees
+  /// (docs/pathopt.md, "Pushes"); pi/4 is the physical choice but leaves p1's push
+  /// P3-infeasible today.
+  double pushNormalCone = M_PI / 2;
 
   // --- costs ---------------------------------------------------------------------------
   /// Control cost weight: w * integral of |qdd|^2 dt over the robot joints (P3). P1/P2 use
@@ -97,6 +107,11 @@ struct PathOptions {
   /// is solved from there. A local solver otherwise keeps the striker on whichever side it
   /// first meets the object (a hook that must reach behind a ball to pull it).
   int contactSides = 8;
+  /// Contact sides of a push by a long pusher (half length over 15 cm, a stick): per side,
+  /// first a guided solve with the pusher meeting the object end-on (PathProblem::
+  /// contactSeed's `endOn`), then the side-on one. Off by default: it did not make the
+  /// RSS'18 p2/p3 or push-to-pad pushes P2-feasible (docs/pathopt.md, "Pushes").
+  bool pushEndOnSides = false;
   /// Iteration cap of the guided first solve of each contact side.
   int guidedIterations = 60;
   /// Iteration cap of each P1 solve (a 2-slice program: feasible ones converge in 5-30
@@ -106,6 +121,13 @@ struct PathOptions {
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
+  /// P3 initialisation of a push: the robot joints along the push keep the pusher's pose
+  /// relative to the pushed object, interpolated between the push's two P2 keyframes (a
+  /// small damped least-squares solve per slice), instead of the straight joint-space line
+  /// between the keyframes (on which pusher and object separate).
+  /// Off by default: measured on RSS'18 p1 and p2 it did not make P3 feasible where the
+  /// straight line failed (docs/pathopt.md, "Pushes").
+  bool pushContactInit = false;
   /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
   /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
   /// P3 then starts from the shortcut and resampled paths instead of straight lines.

@@ -99,6 +99,13 @@ struct PathProblem::Impl {
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
   std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
   bool projectableToP1(const ConstraintEffect& c) const;
+  /// contactSeed's end-on guides of a push of `object` by `pusher` in step j: the push angle,
+  /// or NaN when the pusher is not long.
+  double pushEndOn(int pusher, int object, int j, const Eigen::Vector3d& base, double offset,
+                   ContactSeed& seed) const;
+  /// P3 initialisation: along every push, the robot joints that keep the pusher's pose
+  /// relative to the pushed object interpolated between the push's P2 keyframes.
+  void keepPushContacts(const Impl& coarse, const Eigen::VectorXd& coarseX, Eigen::VectorXd& x) const;
 };
 
 void PathProblem::Impl::addVariables() {
@@ -233,7 +240,8 @@ void PathProblem::Impl::addModeTerms() {
             const int angle = pushAngleVars[m.since - 1];
             add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, m.parent, angle, false),
                 TermKind::kEquality);
-            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, m.parent, angle, true),
+            add(std::make_shared<internal::PushNormal>(*ctx, t, m.pusher, f, m.parent, angle, true,
+                                                       options.pushNormalCone),
                 TermKind::kInequality);
             if (!created && t >= 1) {
               add(std::make_shared<internal::PushLine>(*ctx, t, f, m.parent, angle, false),
@@ -513,7 +521,7 @@ std::vector<int> PathProblem::robotVariables() const {
 
 int PathProblem::pushAngleVariable(int j) const { return impl_->pushAngleVars.at(j); }
 
-ContactSeed PathProblem::contactSeed(int k, int n) const {
+ContactSeed PathProblem::contactSeed(int k, int n, bool endOn) const {
   const Impl& I = *impl_;
   ContactSeed seed;
   if (n <= 0) return seed;
@@ -555,19 +563,80 @@ ContactSeed PathProblem::contactSeed(int k, int n) const {
     for (int f = 0; f < I.scene->numFrames(); ++f) {
       const FrameMode& fm = I.model.modes[j + 1][f];
       if (fm.kind != ModeKind::kPush || fm.since != j + 1) continue;
-      const double phi = pull(fm.pusher, f, s);
+      double phi = 0;
+      if (endOn) {
+        phi = I.pushEndOn(fm.pusher, f, j, base, offset, seed);
+        if (std::isnan(phi)) continue;
+      } else {
+        phi = pull(fm.pusher, f, s);
+      }
       const Eigen::Vector3d d = s0.rotation(fm.parent).transpose() *
                                 Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
       seed.values.emplace_back(I.pushAngleVars[j], std::atan2(d.y(), d.x()));
     }
   }
+  if (endOn) {
+    bool any = false;
+    for (const auto& g : seed.guides) any = any || g.relativeTo >= 0;
+    if (!any) return ContactSeed();
+  }
   return seed;
+}
+
+double PathProblem::Impl::pushEndOn(int pusher, int object, int j, const Eigen::Vector3d& base,
+                                    double offset, ContactSeed& seed) const {
+  const geometry::Shape& sh = scene->frame(pusher).shape;
+  int axis = 0;
+  sh.size.maxCoeff(&axis);
+  const double half = 0.5 * sh.size[axis];
+  if (half <= 0.15) return std::nan("");
+  geometry::SceneState s0(*scene);
+  const Eigen::Vector3d p = s0.position(object);
+  Eigen::Vector3d toRobot = base - p;
+  toRobot.z() = 0;
+  // Sides go round the direction to where the object must end up when a later step puts it
+  // above a support (push-to-pad), else round the direction to the robot.
+  Eigen::Vector3d ref = toRobot;
+  for (int k = j + 1; k < model.numSteps && ref == toRobot; ++k)
+    for (const auto& c : model.constraints[k])
+      if (c.predicate == Predicate::kAbove && c.frames[0] == object) {
+        ref = s0.position(c.frames[1]) - p;
+        ref.z() = 0;
+        break;
+      }
+  const double phi = std::atan2(ref.y(), ref.x()) + offset;
+  const Eigen::Vector3d d(std::cos(phi), std::sin(phi), 0);
+  const Eigen::Vector3d dl = s0.rotation(object).transpose() * d;
+  const double along = 0.5 * scene->frame(object).shape.size.cwiseProduct(dl.cwiseAbs()).sum();
+  // The end that lies nearer the object in the loaded scene meets it.
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  local[axis] = half;
+  if ((s0.position(pusher, local) - p).norm() > (s0.position(pusher, -local) - p).norm()) local = -local;
+  const Eigen::Vector3d end = -(along + 0.01) * d;
+  const Eigen::Vector3d u = toRobot.normalized();
+  // The object lies between the end and the robot when d points towards the robot.
+  const double tilt = u.dot(d) > 0 ? 40.0 * M_PI / 180.0 : 0.0;
+  const Eigen::Vector3d centre = end + half * (std::cos(tilt) * u + Eigen::Vector3d(0, 0, std::sin(tilt)));
+  const int s = layout.switchSlice[j];
+  int last = -1;
+  for (int t = 0; t < layout.numSlices; ++t)
+    if (layout.epoch[t] == j + 1) last = t;
+  for (int t : {s - 1, s}) {
+    if (t < 0) continue;
+    seed.guides.push_back({pusher, t, p + end, local, -1});
+    if (tilt > 0) seed.guides.push_back({pusher, t, p + centre, Eigen::Vector3d::Zero(), -1});
+  }
+  if (last > s) {
+    seed.guides.push_back({pusher, last, end, local, object});
+    if (tilt > 0) seed.guides.push_back({pusher, last, centre, Eigen::Vector3d::Zero(), object});
+  }
+  return phi;
 }
 
 void PathProblem::addGuides(const ContactSeed& seed, double weight) {
   for (const auto& g : seed.guides)
     impl_->add(std::make_shared<internal::PositionGuide>(*impl_->ctx, g.slice, g.frame, g.target,
-                                                         weight),
+                                                         weight, g.local, g.relativeTo),
                TermKind::kCost);
 }
 
@@ -628,7 +697,96 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
   for (int j = 0; j < K; ++j)
     if (I.pushAngleVars[j] >= 0 && C.pushAngleVars[j] >= 0)
       x[I.pushAngleVars[j]] = coarseX[C.pushAngleVars[j]];
+  if (I.options.pushContactInit) I.keepPushContacts(C, coarseX, x);
   return x;
+}
+
+namespace {
+
+/// Damped least-squares steps of the robot joints `robotQ` of q until frame f of `state`
+/// reaches `target` (position and rotation), within the joint limits [lo, hi].
+void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
+               const std::vector<int>& robotQ, const Eigen::VectorXd& lo,
+               const Eigen::VectorXd& hi, Eigen::VectorXd& q) {
+  const int m = static_cast<int>(robotQ.size());
+  Eigen::MatrixXd Jp, Jw;
+  for (int it = 0; it < 50; ++it) {
+    state.setQ(q);
+    const geometry::Pose& P = state.pose(f);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = target.pos - P.pos;
+    const Eigen::AngleAxisd aa(target.rot * P.rot.conjugate());
+    e.tail<3>() = aa.angle() * aa.axis();
+    if (e.norm() < 1e-9) return;
+    state.jacobianPosition(f, Eigen::Vector3d::Zero(), Jp);
+    state.jacobianAngular(f, Jw);
+    Eigen::MatrixXd J(6, m);
+    for (int k = 0; k < m; ++k) {
+      J.block<3, 1>(0, k) = Jp.col(robotQ[k]);
+      J.block<3, 1>(3, k) = Jw.col(robotQ[k]);
+    }
+    const Eigen::MatrixXd A = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
+    const Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    for (int k = 0; k < m; ++k) {
+      const int i = robotQ[k];
+      q[i] = std::clamp(q[i] + dq[k], lo[i], hi[i]);
+    }
+  }
+}
+
+}  // namespace
+
+void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& coarseX,
+                                         Eigen::VectorXd& x) const {
+  // The joint-space line between a push's two P2 keyframes moves the pusher on an arc while
+  // the object moves straight: they separate, and P3 rarely finds the contact again. Along
+  // the push, the pusher's pose relative to the object is interpolated between the
+  // keyframes instead, and the robot joints reach it.
+  for (int j = 0; j + 1 <= model.numSteps; ++j) {
+    if (pushAngleVars[j] < 0) continue;
+    const int e = j + 1;
+    for (int f = 0; f < scene->numFrames(); ++f) {
+      const FrameMode& fm = model.modes[e][f];
+      if (fm.kind != ModeKind::kPush || fm.since != e) continue;
+      std::vector<int> keys;
+      for (int c = 0; c < C.layout.numSlices; ++c)
+        if (C.layout.epoch[c] == e) keys.push_back(c);
+      if (keys.size() < 2) continue;
+      geometry::Pose rel[2];
+      for (int k = 0; k < 2; ++k) {
+        const int c = k == 0 ? keys.front() : keys.back();
+        geometry::SceneState st(C.ctx->config(c));
+        st.setQ(coarseX.segment(C.layout.varOffset[c], C.ctx->numQ(c)));
+        const geometry::Pose& py = st.pose(f);
+        const geometry::Pose& px = st.pose(fm.pusher);
+        rel[k].rot = py.rot.conjugate() * px.rot;
+        rel[k].pos = py.rot.conjugate() * (px.pos - py.pos);
+      }
+      const double t0 = C.layout.time[keys.front()], t1 = C.layout.time[keys.back()];
+      std::optional<Eigen::VectorXd> previousLine, previous;
+      for (int t = 0; t < layout.numSlices; ++t) {
+        if (layout.epoch[t] != e || mode(t, f).kind != ModeKind::kPush) continue;
+        const auto& cfg = ctx->config(t);
+        const int n = ctx->numQ(t);
+        const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
+        Eigen::VectorXd q = line;
+        if (previous && previous->size() == n)
+          for (int i : model.robotQ) q[i] = (*previous)[i] + line[i] - (*previousLine)[i];
+        const double a = t1 > t0 ? std::clamp((layout.time[t] - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+        geometry::SceneState st(cfg);
+        st.setQ(line);
+        const geometry::Pose& py = st.pose(f);
+        geometry::Pose target;
+        target.rot = py.rot * rel[0].rot.slerp(a, rel[1].rot);
+        target.pos = py.pos + py.rot * ((1 - a) * rel[0].pos + a * rel[1].pos);
+        const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
+        reachPose(st, fm.pusher, target, model.robotQ, lo, hi, q);
+        x.segment(layout.varOffset[t], n) = q;
+        previousLine = line;
+        previous = q;
+      }
+    }
+  }
 }
 
 }  // namespace corvid::pathopt

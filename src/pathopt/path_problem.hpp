@@ -26,7 +26,9 @@ struct ContactSeed {
   struct Guide {
     int frame = -1;
     int slice = -1;
-    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< world point, or offset from relativeTo
+    Eigen::Vector3d local = Eigen::Vector3d::Zero();   ///< guided point in frame's coordinates
+    int relativeTo = -1;  ///< frame whose origin the target is relative to (-1: world)
   };
   std::vector<Guide> guides;
   std::vector<std::pair<int, double>> values;  ///< (variable, start value)
@@ -76,7 +78,13 @@ class PathProblem {
   /// this level and every push, the striker or pusher pulled to the side of the object
   /// opposite the k-th horizontal direction d, and a push's angle set to d. Empty when the
   /// skeleton has neither at this level.
-  ContactSeed contactSeed(int k, int n) const;
+  ///
+  /// `endOn`: a long pusher (half length over 15 cm, a stick) meets its object with one end
+  /// instead: that end 1 cm behind the object, the pusher lying along the horizontal
+  /// direction to the robot, tilted 40 degrees up over the object when the object lies
+  /// between that end and the robot, at the push's start and (relative to the object) at
+  /// its end. Empty when no push has a long pusher.
+  ContactSeed contactSeed(int k, int n, bool endOn = false) const;
   /// Adds the guides of `seed` as costs of weight `weight` (m^-2): for a guided first solve
   /// only; the variables and the other terms stay as they are.
   void addGuides(const ContactSeed& seed, double weight);

@@ -4,9 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
+#include <stdexcept>
 
 #include "optim/finite_difference.hpp"
+#include "optim/solver.hpp"
 #include "pathopt/path_problem.hpp"
 #include "test_scenes.hpp"
 
@@ -126,6 +132,135 @@ TEST(Features, ContactSideGuidesMatchFiniteDifferencesAndGoRoundTheObject) {
     // Side 0 puts the striker beyond the ball, away from the robot at the origin.
     EXPECT_GT((targets[0] - centre).head<2>().dot(centre.head<2>()), 0.0);
   }
+}
+
+
+Case caseNamed(const std::string& name) {
+  for (const Case& k : cases())
+    if (k.name == name) return k;
+  throw std::invalid_argument(name);
+}
+
+/// Values of the named terms of pp at x, by term name.
+std::map<std::string, Eigen::VectorXd> termValues(const PathProblem& pp, const Eigen::VectorXd& x,
+                                                  const std::string& prefix) {
+  std::map<std::string, Eigen::VectorXd> out;
+  for (const auto& t : pp.problem().terms()) {
+    if (t.term->name().rfind(prefix, 0) != 0) continue;
+    Eigen::VectorXd v(t.term->dimension());
+    Eigen::MatrixXd J(t.term->dimension(), t.term->variables().size());
+    t.term->evaluate(x, v, J);
+    out[t.term->name()] = v;
+  }
+  return out;
+}
+
+// The push cone: the side row is c . d + cos(cone) <= 0, so that a normal along the
+// support's normal (a pusher lying on top of the object) no longer counts as a push.
+TEST(Features, PushConeShiftsTheSideRowByItsCosineWithExactJacobians) {
+  const Case c = caseNamed("graspPush");
+  const Scene scene = armScene(c.spec);
+  PathOptions o;
+  o.slicesPerPhase = 4;
+  PathOptions cone = o;
+  cone.pushNormalCone = M_PI / 4;
+  EXPECT_EQ(cone.validate(), "");
+  cone.pushNormalCone = 2.0;
+  EXPECT_NE(cone.validate().find("pushNormalCone"), std::string::npos);
+  cone.pushNormalCone = M_PI / 4;
+  for (BoundLevel level : {BoundLevel::kSequence, BoundLevel::kPath}) {
+    PathProblem plain(scene, c.skeleton, level, o), coned(scene, c.skeleton, level, cone);
+    const Eigen::VectorXd x = jitter(plain.initialGuess(), 0.05, 21);
+    const auto a = termValues(plain, x, "pushSide"), b = termValues(coned, x, "pushSide");
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& [name, v] : a) EXPECT_NEAR(b.at(name)[0] - v[0], std::sqrt(0.5), 1e-12) << name;
+    EXPECT_EQ(termValues(plain, x, "pushAlign").begin()->second[0],
+              termValues(coned, x, "pushAlign").begin()->second[0]);
+    checkEveryTerm(coned, x, "push cone");
+  }
+}
+
+// Guides of a point of a frame, towards a world point or an offset from another frame.
+TEST(Features, GuidesOfALocalPointRelativeToAFrameHaveExactValuesAndJacobians) {
+  const Case c = caseNamed("graspPush");
+  const Scene scene = armScene(c.spec);
+  PathOptions o;
+  PathProblem pp(scene, c.skeleton, BoundLevel::kSequence, o);
+  const int ball = scene.find("ball"), ball2 = scene.find("ball2");
+  ContactSeed seed;
+  const Eigen::Vector3d local(0.02, -0.01, 0.03), target(-0.1, 0.05, 0.0);
+  seed.guides.push_back({ball, 2, target, local, -1});
+  seed.guides.push_back({ball, 4, target, local, ball2});
+  pp.addGuides(seed, 4.0);
+  const Eigen::VectorXd x = jitter(pp.initialGuess(), 0.05, 5);
+  checkEveryTerm(pp, x, "guides");
+  const auto states = pp.sliceStates(x);
+  std::vector<Eigen::VectorXd> values;
+  for (const auto& [name, v] : termValues(pp, x, "guide:")) values.push_back(v);
+  ASSERT_EQ(values.size(), 2u);
+  const geometry::Pose& p2 = states[2].poses[ball];
+  const geometry::Pose& p4 = states[4].poses[ball];
+  const Eigen::Vector3d world = 2.0 * (p2.pos + p2.rot * local - target);
+  const Eigen::Vector3d rel = 2.0 * (p4.pos + p4.rot * local - states[4].poses[ball2].pos - target);
+  // Names sort by frame pair: "guide:ball,ball2@4" before "guide:ball,ball@2".
+  EXPECT_LT((values[0] - rel).norm(), 1e-12);
+  EXPECT_LT((values[1] - world).norm(), 1e-12);
+}
+
+// pushContactInit: along the push, P3 starts with the pusher's pose relative to the pushed
+// object interpolated between the push's two P2 keyframes (the straight joint-space line
+// lets them separate).
+TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
+  const Case c = caseNamed("graspPush");
+  const Scene scene = armScene(c.spec);
+  PathOptions o;
+  o.slicesPerPhase = 6;
+  PathProblem coarse(scene, c.skeleton, BoundLevel::kSequence, o);
+  optim::SolverOptions so = o.solver;
+  so.maxIterations = 200;
+  const Eigen::VectorXd xc = optim::solve(coarse.problem(), coarse.initialGuess(), so).x;
+  const int ball = scene.find("ball"), ball2 = scene.find("ball2");
+  auto relative = [&](const SliceState& s) {
+    const geometry::Pose& y = s.poses[ball2];
+    const geometry::Pose& p = s.poses[ball];
+    return std::make_pair(Eigen::Vector3d(y.rot.conjugate() * (p.pos - y.pos)),
+                          Eigen::Quaterniond(y.rot.conjugate() * p.rot));
+  };
+  const auto keys = coarse.sliceStates(xc);
+  // P2 slices 2 and 3 are just before and after the push's switch, 4 the push's last.
+  const auto r0 = relative(keys[3]), r1 = relative(keys[4]);
+  ASSERT_GT((r0.first - r1.first).norm(), 1e-3) << "the keyframes should differ";
+  PathOptions on = o;
+  on.pushContactInit = true;
+  PathProblem line(scene, c.skeleton, BoundLevel::kPath, o, &coarse, &xc);
+  PathProblem kept(scene, c.skeleton, BoundLevel::kPath, on, &coarse, &xc);
+  const auto sl = line.sliceStates(line.initialGuess()), sk = kept.sliceStates(kept.initialGuess());
+  const double t0 = keys[3].time, t1 = keys[4].time;
+  int checked = 0;
+  double lineError = 0, keptError = 0, lineAngle = 0, keptAngle = 0;
+  for (size_t t = 0; t < sk.size(); ++t) {
+    if (sk[t].modes[ball2] != "push:table") continue;
+    const double a = std::clamp((sk[t].time - t0) / (t1 - t0), 0.0, 1.0);
+    const Eigen::Vector3d want = (1 - a) * r0.first + a * r1.first;
+    const Eigen::Quaterniond wantRot = r0.second.slerp(a, r1.second);
+    const auto got = relative(sk[t]);
+    keptError = std::max(keptError, (got.first - want).norm());
+    keptAngle = std::max(keptAngle, got.second.angularDistance(wantRot));
+    lineAngle = std::max(lineAngle, relative(sl[t]).second.angularDistance(wantRot));
+    // The object moves as on the line; only the robot differs.
+    EXPECT_LT((sk[t].poses[ball2].pos - sl[t].poses[ball2].pos).norm(), 1e-12);
+    lineError = std::max(lineError, (relative(sl[t]).first - want).norm());
+    ++checked;
+  }
+  EXPECT_GE(checked, o.slicesPerPhase);
+  // The test arm has five joints: a 6-D relative pose is met as closely as they allow (the
+  // puzzles' 7-joint arms meet it exactly).
+  std::printf("relative pose error along the push: line %.3g m %.3g rad, kept %.3g m %.3g rad\n",
+              lineError, lineAngle, keptError, keptAngle);
+  EXPECT_GT(lineError, 5e-3) << "the straight line already keeps the contact";
+  EXPECT_LT(keptError, 0.1 * lineError);
+  EXPECT_LE(keptAngle, lineAngle + 1e-9);
 }
 
 }  // namespace
