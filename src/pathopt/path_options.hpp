@@ -121,10 +121,11 @@ struct PathOptions {
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
-  /// P3 initialisation of a push: the robot joints along the push keep the pusher's pose
-  /// relative to the pushed object, interpolated between the push's two P2 keyframes (a
-  /// small damped least-squares solve per slice), instead of the straight joint-space line
-  /// between the keyframes (on which pusher and object separate).
+  /// P3 initialisation of a push: the pushed object moves along its line starting and
+  /// ending at rest (smoothstep in time), and the robot joints keep the pusher's pose
+  /// relative to it, interpolated between the push's two P2 keyframes (a small damped
+  /// least-squares solve per slice), instead of the straight joint-space line between the
+  /// keyframes (on which pusher and object separate).
   /// Off by default: measured on RSS'18 p1 and p2 it did not make P3 feasible where the
   /// straight line failed (docs/pathopt.md, "Pushes").
   bool pushContactInit = false;

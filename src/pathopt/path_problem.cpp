@@ -772,9 +772,19 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
         Eigen::VectorXd q = line;
         if (previous && previous->size() == n)
           for (int i : model.robotQ) q[i] = (*previous)[i] + line[i] - (*previousLine)[i];
-        const double a = t1 > t0 ? std::clamp((layout.time[t] - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+        const double lin = t1 > t0 ? std::clamp((layout.time[t] - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+        // The object starts and ends the push at rest (smoothstep in time): the switch rule
+        // wants zero acceleration where the push starts and where the object is next grasped
+        // or placed.
+        const double a = lin * lin * (3 - 2 * lin);
+        const int qs = cfg.qStart(f);
+        const int kf = C.layout.varOffset[keys.front()], kb = C.layout.varOffset[keys.back()];
+        for (int i = 0; i < cfg.frame(f).joint.dim(); ++i)
+          q[qs + i] = (1 - a) * coarseX[kf + qs + i] + a * coarseX[kb + qs + i];
+        Eigen::VectorXd objectMoved = line;
+        objectMoved.segment(qs, cfg.frame(f).joint.dim()) = q.segment(qs, cfg.frame(f).joint.dim());
         geometry::SceneState st(cfg);
-        st.setQ(line);
+        st.setQ(objectMoved);
         const geometry::Pose& py = st.pose(f);
         geometry::Pose target;
         target.rot = py.rot * rel[0].rot.slerp(a, rel[1].rot);

@@ -241,16 +241,19 @@ TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
   double lineError = 0, keptError = 0, lineAngle = 0, keptAngle = 0;
   for (size_t t = 0; t < sk.size(); ++t) {
     if (sk[t].modes[ball2] != "push:table") continue;
-    const double a = std::clamp((sk[t].time - t0) / (t1 - t0), 0.0, 1.0);
-    const Eigen::Vector3d want = (1 - a) * r0.first + a * r1.first;
-    const Eigen::Quaterniond wantRot = r0.second.slerp(a, r1.second);
-    const auto got = relative(sk[t]);
-    keptError = std::max(keptError, (got.first - want).norm());
-    keptAngle = std::max(keptAngle, got.second.angularDistance(wantRot));
-    lineAngle = std::max(lineAngle, relative(sl[t]).second.angularDistance(wantRot));
-    // The object moves as on the line; only the robot differs.
-    EXPECT_LT((sk[t].poses[ball2].pos - sl[t].poses[ball2].pos).norm(), 1e-12);
-    lineError = std::max(lineError, (relative(sl[t]).first - want).norm());
+    const double lin = std::clamp((sk[t].time - t0) / (t1 - t0), 0.0, 1.0);
+    // The kept guess moves the object along the same line, starting and ending at rest.
+    const double a = lin * lin * (3 - 2 * lin);
+    auto want = [&](double b) { return Eigen::Vector3d((1 - b) * r0.first + b * r1.first); };
+    auto wantRot = [&](double b) { return r0.second.slerp(b, r1.second); };
+    const auto got = relative(sk[t]), straight = relative(sl[t]);
+    keptError = std::max(keptError, (got.first - want(a)).norm());
+    keptAngle = std::max(keptAngle, got.second.angularDistance(wantRot(a)));
+    lineError = std::max(lineError, (straight.first - want(lin)).norm());
+    lineAngle = std::max(lineAngle, straight.second.angularDistance(wantRot(lin)));
+    const Eigen::Vector3d p0 = keys[3].poses[ball2].pos, p1 = keys[4].poses[ball2].pos;
+    EXPECT_LT((sk[t].poses[ball2].pos - ((1 - a) * p0 + a * p1)).norm(), 1e-12) << "slice " << t;
+    EXPECT_LT((sl[t].poses[ball2].pos - ((1 - lin) * p0 + lin * p1)).norm(), 1e-12) << "slice " << t;
     ++checked;
   }
   EXPECT_GE(checked, o.slicesPerPhase);
