@@ -162,7 +162,8 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       Eigen::VectorXd xs = x0;
       for (auto [v, value] : seed.values) xs[v] = value;
       PathOptions go = options;
-      go.solver.maxIterations = std::min(go.solver.maxIterations, options.guidedIterations);
+      go.solver.maxIterations = std::min(
+          go.solver.maxIterations, endOn ? options.endOnGuidedIterations : options.guidedIterations);
       const double left = timeLimit > 0 ? timeLimit - used() : 0;
       BoundResult rg = solveBuilt(guided, xs, go, left);
       total += rg.iterations;

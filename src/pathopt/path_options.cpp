@@ -24,7 +24,8 @@ std::string PathOptions::validate() const {
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";
   if (restarts < 0) out << "restarts must be >= 0. ";
   if (contactSides < 0) out << "contactSides must be >= 0. ";
-  if (guidedIterations < 1) out << "guidedIterations must be positive. ";
+  if (guidedIterations < 1 || endOnGuidedIterations < 1)
+    out << "guidedIterations and endOnGuidedIterations must be positive. ";
   if (!(restartNoise >= 0)) out << "restartNoise must be >= 0. ";
   if (!(omplTimeLimit > 0)) out << "omplTimeLimit must be positive. ";
   if (!(omplResolution > 0)) out << "omplResolution must be positive. ";

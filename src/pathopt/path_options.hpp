@@ -112,6 +112,9 @@ struct PathOptions {
   /// contactSeed's `endOn`), then the side-on one. Off by default: it did not make the
   /// RSS'18 p2/p3 or push-to-pad pushes P2-feasible (docs/pathopt.md, "Pushes").
   bool pushEndOnSides = false;
+  /// Iteration cap of the guided first solve of an end-on side (push-to-pad's needs about
+  /// 400 to reach a feasible guided point).
+  int endOnGuidedIterations = 400;
   /// Iteration cap of the guided first solve of each contact side.
   int guidedIterations = 60;
   /// Iteration cap of each P1 solve (a 2-slice program: feasible ones converge in 5-30

@@ -752,7 +752,21 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
       for (int c = 0; c < C.layout.numSlices; ++c)
         if (C.layout.epoch[c] == e) keys.push_back(c);
       if (keys.size() < 2) continue;
+      // The pusher's contact point (its witness point, in its own frame, averaged over the
+      // two keyframes) moves on the straight line between its keyframe positions relative to
+      // the object, and the pusher turns about it: for a flat face of the object the contact
+      // stays on the face (interpolating the pusher's origin instead lets a stick's end swing
+      // off it when the stick turns).
       geometry::Pose rel[2];
+      Eigen::Vector3d contactLocal = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 2; ++k) {
+        const int c = k == 0 ? keys.front() : keys.back();
+        geometry::SceneState st(C.ctx->config(c));
+        st.setQ(coarseX.segment(C.layout.varOffset[c], C.ctx->numQ(c)));
+        const geometry::Pose& px = st.pose(fm.pusher);
+        const collision::DistanceResult d = collision::frameDistance(st, fm.pusher, f);
+        contactLocal += 0.5 * (px.rot.conjugate() * (d.pointA - px.pos));
+      }
       for (int k = 0; k < 2; ++k) {
         const int c = k == 0 ? keys.front() : keys.back();
         geometry::SceneState st(C.ctx->config(c));
@@ -760,7 +774,7 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
         const geometry::Pose& py = st.pose(f);
         const geometry::Pose& px = st.pose(fm.pusher);
         rel[k].rot = py.rot.conjugate() * px.rot;
-        rel[k].pos = py.rot.conjugate() * (px.pos - py.pos);
+        rel[k].pos = py.rot.conjugate() * (px.pos + px.rot * contactLocal - py.pos);
       }
       const double t0 = C.layout.time[keys.front()], t1 = C.layout.time[keys.back()];
       std::optional<Eigen::VectorXd> previousLine, previous;
@@ -788,7 +802,8 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
         const geometry::Pose& py = st.pose(f);
         geometry::Pose target;
         target.rot = py.rot * rel[0].rot.slerp(a, rel[1].rot);
-        target.pos = py.pos + py.rot * ((1 - a) * rel[0].pos + a * rel[1].pos);
+        target.pos = py.pos + py.rot * ((1 - a) * rel[0].pos + a * rel[1].pos) -
+                     target.rot * contactLocal;
         const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
         reachPose(st, fm.pusher, target, model.robotQ, lo, hi, q);
         x.segment(layout.varOffset[t], n) = q;

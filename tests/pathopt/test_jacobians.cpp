@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "collision/signed_distance.hpp"
 #include "optim/finite_difference.hpp"
 #include "optim/solver.hpp"
 #include "pathopt/path_problem.hpp"
@@ -208,9 +209,9 @@ TEST(Features, GuidesOfALocalPointRelativeToAFrameHaveExactValuesAndJacobians) {
   EXPECT_LT((values[1] - world).norm(), 1e-12);
 }
 
-// pushContactInit: along the push, P3 starts with the pusher's pose relative to the pushed
-// object interpolated between the push's two P2 keyframes (the straight joint-space line
-// lets them separate).
+// pushContactInit: along the push, P3 starts with the pusher's contact point and rotation
+// relative to the pushed object interpolated between the push's two P2 keyframes (the
+// straight joint-space line lets them separate).
 TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
   const Case c = caseNamed("graspPush");
   const Scene scene = armScene(c.spec);
@@ -221,13 +222,22 @@ TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
   so.maxIterations = 200;
   const Eigen::VectorXd xc = optim::solve(coarse.problem(), coarse.initialGuess(), so).x;
   const int ball = scene.find("ball"), ball2 = scene.find("ball2");
+  const auto keys = coarse.sliceStates(xc);
+  // The pusher's contact point in its own frame, averaged over the push's keyframes 3 and 4:
+  // the point whose position relative to the object is interpolated.
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  for (int k : {3, 4}) {
+    const geometry::Pose& p = keys[k].poses[ball];
+    const collision::DistanceResult d = collision::shapeDistance(
+        scene.frame(ball).shape, p, scene.frame(ball2).shape, keys[k].poses[ball2]);
+    local += 0.5 * (p.rot.conjugate() * (d.pointA - p.pos));
+  }
   auto relative = [&](const SliceState& s) {
     const geometry::Pose& y = s.poses[ball2];
     const geometry::Pose& p = s.poses[ball];
-    return std::make_pair(Eigen::Vector3d(y.rot.conjugate() * (p.pos - y.pos)),
+    return std::make_pair(Eigen::Vector3d(y.rot.conjugate() * (p.pos + p.rot * local - y.pos)),
                           Eigen::Quaterniond(y.rot.conjugate() * p.rot));
   };
-  const auto keys = coarse.sliceStates(xc);
   // P2 slices 2 and 3 are just before and after the push's switch, 4 the push's last.
   const auto r0 = relative(keys[3]), r1 = relative(keys[4]);
   ASSERT_GT((r0.first - r1.first).norm(), 1e-3) << "the keyframes should differ";
