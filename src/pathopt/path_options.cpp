@@ -13,6 +13,8 @@ std::string PathOptions::validate() const {
     out << "switchGapFraction must be in (0, 1). ";
   if (!(gravity >= 0)) out << "gravity must be >= 0. ";
   if (!(insideMargin >= 0) || !(aboveMargin >= 0)) out << "margins must be >= 0. ";
+  if (!(pushNormalCone >= 0 && pushNormalCone <= M_PI / 2))
+    out << "pushNormalCone must be in [0, pi/2] (is " << pushNormalCone << "). ";
   if (!(accelerationWeight >= 0) || !(homingWeight >= 0) ||
       !(regularisationWeight >= 0)) out << "cost weights must be >= 0. ";
   if (!(collisionCandidateDistance >= collisionMargin))
@@ -25,7 +27,8 @@ std::string PathOptions::validate() const {
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";
   if (restarts < 0) out << "restarts must be >= 0. ";
   if (contactSides < 0) out << "contactSides must be >= 0. ";
-  if (guidedIterations < 1) out << "guidedIterations must be positive. ";
+  if (guidedIterations < 1 || endOnGuidedIterations < 1)
+    out << "guidedIterations and endOnGuidedIterations must be positive. ";
   if (!(restartNoise >= 0)) out << "restartNoise must be >= 0. ";
   if (!(omplTimeLimit > 0)) out << "omplTimeLimit must be positive. ";
   if (!(omplResolution > 0)) out << "omplResolution must be positive. ";
