@@ -301,8 +301,15 @@ void PathProblem::Impl::addModeTerms() {
       // A moving object that comes to rest (a landing on a support or a catch) exchanges an
       // impulse with what stops it, so it is exempt like the partners of an impulse.
       const ModeKind before = model.modes[j][f].kind, after = model.modes[j + 1][f].kind;
-      const bool landing = (before == ModeKind::kFree || before == ModeKind::kSlide) &&
-                           after == ModeKind::kStable;
+      // A pushed object put down on another support (push-to-pad's sit) is stopped there
+      // too; and its joint height changes with the support (the pad's top is 0.5 mm above
+      // the table), a vertical step that the zero-acceleration row would read as 0.02 m/s.
+      const int onto = model.modes[j + 1][f].parent;
+      const bool pushedOnto = before == ModeKind::kPush && after == ModeKind::kStable &&
+                              onto >= 0 && onto != model.modes[j][f].parent &&
+                              scene->frame(onto).hasRole(geometry::kRoleSupport);
+      const bool landing = ((before == ModeKind::kFree || before == ModeKind::kSlide) &&
+                            after == ModeKind::kStable) || pushedOnto;
       if (!impulseAt(s, f) && !landing)
         add(std::make_shared<internal::WorldAcceleration>(*ctx, s, f, Eigen::Vector3d::Zero()),
             TermKind::kEquality);

@@ -276,5 +276,29 @@ TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
   EXPECT_LE(keptAngle, lineAngle + 1e-9);
 }
 
+
+// A pushed object put down on another support is stopped by it, like a landing: no
+// zero-acceleration row at that switch (the supports' tops may differ in height: push-to-pad's
+// pad is 0.5 mm above the table, a step that row read as 0.02 m/s). Put down on the support
+// it was pushed on, the row stays.
+TEST(Features, APushedObjectSetOnAnotherSupportIsExemptFromTheSwitchRule) {
+  const Scene scene = armScene(with({&SceneSpec::secondBall, &SceneSpec::tray}));
+  PathOptions o;
+  o.slicesPerPhase = 4;
+  auto sit = [](const std::string& support) {
+    return SkeletonStep{"sit", {"ball2", support},
+                        {effect(Predicate::kAbove, {"ball2", support}),
+                         effect(Predicate::kStaOn, {support, "ball2"}, true)}};
+  };
+  for (const std::string support : {"tray", "table"}) {
+    const Skeleton sk{{grasp("gripper", "ball"), push("ball", "ball2", "table"), sit(support)}};
+    PathProblem pp(scene, sk, BoundLevel::kPath, o);
+    const std::string row = "zeroAcc:ball2@" + std::to_string(pp.switchSlices()[2]);
+    int found = 0;
+    for (const auto& t : pp.problem().terms()) found += t.term->name() == row;
+    EXPECT_EQ(found, support == "tray" ? 0 : 1) << support;
+  }
+}
+
 }  // namespace
 }  // namespace corvid::pathopt
