@@ -142,18 +142,11 @@ class Search {
                                                               : SearchStatus::kExhausted;
         break;
       }
-      // A free slot goes to the next terminal node's P2 (and P3) first, else to the lane;
-      // with two slots or more, chains leave one slot to the lane while the tree has P1
-      // work: a P2 with its P3 takes up to 25 s, and two of them kept RSS'18 p4's lane from
-      // the skeleton that solves it for 20 s. (The lane's slot idles only while its batch's
-      // last job runs.)
-      const bool laneIdle = lane_.nodes.empty();
-      const std::size_t chainSlots = pool.slots() > 1 && !laneIdle ? pool.slots() - 1 : pool.slots();
+      // A free slot goes to the next terminal node's P2 (and P3) first, else to the lane.
       while (pool.busy() < pool.slots()) {
-        const bool laneHasJobs = lane_.next < lane_.nodes.size();
-        if (!waiting_.empty() && chains_.size() < chainSlots)
+        if (!waiting_.empty())
           startChain(pool);
-        else if (laneHasJobs)
+        else if (lane_.next < lane_.nodes.size())
           startLaneJob(pool);
         else
           break;

@@ -366,47 +366,6 @@ TEST(Mbts, SlowPathBoundHoldsOneSlotAndBacksNothingUp) {
   EXPECT_EQ(traces[0], traces[1]);
 }
 
-// Every P3 is slow: with two slots, two chains never run at the same time while the tree
-// still has P1 work; the second slot keeps the P1 batches going (before, two chains could
-// hold both slots and stop the lane for as long as they ran).
-TEST(Mbts, SlowChainsLeaveOneSlotToTheLane) {
-  LgpTask t = makeTask();
-  class AllSlow : public BoundEvaluator {
-   public:
-    std::unique_ptr<BoundWorker> makeWorker() const override {
-      struct W : BoundWorker {
-        BoundOutcome evaluate(const BoundJob& job) override {
-          if (job.level == BoundLevel::kPath) std::this_thread::sleep_for(std::chrono::milliseconds(150));
-          return TableEvaluator().makeWorker()->evaluate(job);
-        }
-      };
-      return std::make_unique<W>();
-    }
-  };
-  SearchOptions o = quietOptions();
-  o.solutions = 1000;
-  o.threads = 2;
-  o.batchP1 = 2;
-  SearchResult r = solveMbts(t, AllSlow(), o);
-  ASSERT_GE(r.solutions.size(), 2u);
-  double lastP1 = 0;
-  for (const auto& rec : r.records)
-    if (rec.level == 1) lastP1 = std::max(lastP1, rec.started);
-  int paths = 0;
-  for (const auto& a : r.records) {
-    if (a.level != 3) continue;
-    ++paths;
-    for (const auto& b : r.records) {
-      if (b.level != 3 || &a == &b || b.started < a.started) continue;
-      // b started while a ran: only once no P1 job was left to start.
-      if (b.started < a.finished) {
-        EXPECT_GE(b.started, lastP1) << a.skeleton << " / " << b.skeleton;
-      }
-    }
-  }
-  EXPECT_GE(paths, 2);
-}
-
 TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
   LgpTask t = makeTask();
   TableEvaluator ev;
