@@ -63,10 +63,11 @@ int run(int argc, char** argv) {
   double timeLimit = 60, phaseDuration = 0.5;
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
-  // One solve per P1: in 60 s runs on the eight puzzles (session 3) no P1 was ever made
-  // feasible by a perturbed restart or by the other Hessian's retry, while infeasible P1s,
-  // solved four times each, took half of all P1 time (docs/lgp.md).
+#ifdef CORVID_LGP_HAVE_PATHOPT
+  int poseRestarts = pathopt::PathOptions{}.restarts;
+#else
   int poseRestarts = 0;
+#endif
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   ArgParser args("corvid solve",
@@ -91,8 +92,8 @@ int run(int argc, char** argv) {
               1e5);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("p1-restarts", &poseRestarts,
-              "perturbed restarts of an infeasible P1 solve; 0 (default): one solve, without "
-              "the retry with the other Hessian either (P2 keeps the path options' restarts)",
+              "perturbed restarts of an infeasible P1 solve (P2 keeps the path options' "
+              "restarts)",
               0, 100);
   args.option("planner", &planner,
               "where skeletons come from: mbts (multi-bound tree search), external:NAME or "

@@ -20,11 +20,7 @@ class PathoptWorker : public BoundWorker {
     pathopt::PathOptions o = options_;
     o.seed = static_cast<unsigned>(job.seed & 0xffffffffu);
     if (job.timeLimit > 0) o.timeLimit = std::min(o.timeLimit, job.timeLimit);
-    if (job.level == pathopt::BoundLevel::kPose && poseRestarts_ >= 0) {
-      o.restarts = poseRestarts_;
-      // No restarts means one solve: the other Hessian's retry is a restart too.
-      if (poseRestarts_ == 0) o.curvatureFallback = false;
-    }
+    if (job.level == pathopt::BoundLevel::kPose && poseRestarts_ >= 0) o.restarts = poseRestarts_;
     const pathopt::BoundResult* init = nullptr;
     if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
       init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());

@@ -16,9 +16,7 @@ namespace corvid::lgp {
 class PathoptEvaluator : public BoundEvaluator {
  public:
   /// `scene` and `task` must outlive the evaluator. `options.seed` is replaced per job.
-  /// `poseRestarts` >= 0 replaces options.restarts for P1 solves only (-1: as `options`);
-  /// 0 also leaves out the P1 retry with the other Hessian (options.curvatureFallback), so
-  /// that an infeasible P1 costs one solve.
+  /// `poseRestarts` >= 0 replaces options.restarts for P1 solves only (-1: as `options`).
   PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
                    const pathopt::PathOptions& options, int poseRestarts = -1);
   std::unique_ptr<BoundWorker> makeWorker() const override;
