@@ -52,15 +52,18 @@ struct PathOptions {
   double collisionMargin = 0.0;    ///< m
   /// Pairs enter the program when their distance at the initial guess is below this (m).
   double collisionCandidateDistance = 0.15;
-  /// In P3, pairs of shapes whose cores both have corners (boxes, capsules) are kept apart
-  /// by the clearance of each core corner near the other shape (one smooth row per corner)
-  /// instead of by their distance, whose gradient jumps when faces or edges lie parallel (a
-  /// box lifted off a table: Ipopt cycled there). Their whole-shape distance stays a row,
-  /// relaxed by collisionVertexSlack (m), so that crossing edges, which no corner sees,
-  /// still cannot pass through each other. P1 and P2 keep the exact distance: their solves
-  /// start from arbitrary points (restarts, contact-side guides) and, with corner rows, let
-  /// a held stick's tip pass through the table plate, whose core is flat (RSS'18 p1).
-  bool collisionVertexRows = true;
+  /// Smooth P3 (off by default: see docs/pathopt.md, "Corner rows, the rest term and the
+  /// warm-start bound push"). In P3, pairs of shapes whose cores both have corners (boxes,
+  /// capsules) are kept apart by the clearance of each core corner near the other shape (one
+  /// smooth row per corner) instead of by their distance, whose gradient jumps when faces or
+  /// edges lie parallel (a box lifted off a table: Ipopt cycles there). Their whole-shape
+  /// distance stays a row, relaxed by collisionVertexSlack (m), so that crossing edges,
+  /// which no corner sees, still cannot pass through each other. P1 and P2 always keep the
+  /// exact distance: their solves start from arbitrary points (restarts, contact-side
+  /// guides) and, with corner rows, let a held stick's tip pass through the table plate,
+  /// whose core is flat (RSS'18 p1). On the puzzles the relaxed row let struck sticks sink
+  /// 8 cm into the table plate (RSS'18 p4).
+  bool collisionVertexRows = false;
   double collisionVertexSlack = 3e-3;
   /// A corner gets its row when it is nearer than this to the other shape at the initial
   /// guess (m). Measured on the grasp-place benchmark: 0.02 m gave 26 / 23 / 47 P3
@@ -72,10 +75,13 @@ struct PathOptions {
   // --- solving -------------------------------------------------------------------------
   /// P3 starts from its P2 point, which sits on active bounds and inequalities: Ipopt's
   /// bound_push and bound_frac (how far a start is moved into the interior, 1e-2 by default)
-  /// are set to this for P3 solves (0: Ipopt's default). Measured on the grasp-place
-  /// benchmark: 19 / 24 / 27 / 35 iterations at 10 / 20 / 30 / 40 slices per phase, against
-  /// 26 / 23 / 36 / 63 with the default.
-  double pathBoundPush = 1e-4;
+  /// are set to this for P3 solves when positive (0: Ipopt's default; 1e-4 with the smooth
+  /// P3 options above: 19 / 24 / 27 / 35 iterations at 10 / 20 / 30 / 40 slices per phase on
+  /// the grasp-place benchmark, against 26 / 23 / 36 / 63 with the default).
+  double pathBoundPush = 0;
+  /// P3's control cost also prices the acceleration one slice past the end, with the robot
+  /// at rest from there on: the path stops as it started (off by default, as above).
+  bool pathToRest = false;
   /// A bound is feasible when its total violation (sum |h| + sum max(0, g)) is below this.
   double feasibilityTolerance = 1e-3;
   /// Limit per bound solve in CPU seconds of the solving thread (P3 with its P2

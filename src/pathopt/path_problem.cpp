@@ -200,7 +200,7 @@ void PathProblem::Impl::addCosts() {
       add(std::make_shared<internal::Homing>(*ctx, t, options.homingWeight, duration),
           TermKind::kCost);
   }
-  if (isP3())
+  if (isP3() && options.pathToRest)
     add(internal::ControlAcceleration::toRest(*ctx, layout.numSlices, options.accelerationWeight),
         TermKind::kCost);
 }

@@ -405,7 +405,7 @@ TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
   const BoundResult p3 = solveBound(scene, sk, BoundLevel::kPath, o, &p2);
   ASSERT_TRUE(p3.feasible) << p3.briefReport();
   EXPECT_LT(p3.iterations, 150) << p3.briefReport();
-  EXPECT_NEAR(p3.cost, 154.9, 0.5);
+  EXPECT_NEAR(p3.cost, 151.0, 0.5);
 }
 
 }  // namespace

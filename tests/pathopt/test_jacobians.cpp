@@ -109,6 +109,7 @@ TEST(Features, CornerRowsOfBoxPairsMatchFiniteDifferences) {
   const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
   PathOptions o;
   o.slicesPerPhase = 4;
+  o.collisionVertexRows = true;
   o.collisionCornerDistance = 0.15;
   auto corners = [](const PathProblem& pp) {
     int n = 0;

@@ -160,10 +160,16 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
   const Scene scene =
       io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
   const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
-  PathOptions o = testOptions();
-  o.slicesPerPhase = 20;
   const int box = scene.index("box"), tray = scene.index("tray"), gripper = scene.index("gripperR");
+  for (bool smooth : {false, true})
   for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
+    PathOptions o = testOptions();
+    o.slicesPerPhase = 20;
+    if (smooth) {
+      o.collisionVertexRows = true;
+      o.pathToRest = true;
+      o.pathBoundPush = 1e-4;
+    }
     const BoundResult r = solveBound(scene, sk, level, o);
     ASSERT_TRUE(r.feasible) << r.briefReport();
     EXPECT_LT(r.equalityViolation + r.inequalityViolation, 1e-3);
@@ -180,14 +186,21 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
       EXPECT_LE(inBox.cwiseAbs().maxCoeff(), 0.04 - 0.02 + 1e-4);
       EXPECT_EQ(r.slices[g].modes[box], "stable:gripperR");
       EXPECT_EQ(r.slices[g - 1].modes[box], "stable:world");
-      // The path ends at rest (the control cost runs one slice past the end): without that
-      // term the gripper still moves at 0.18 m/s at the last slice.
+      // With the smooth P3 options the path ends at rest (the control cost runs one slice
+      // past the end; without it the gripper still moves at 0.18 m/s at the last slice), and
+      // Ipopt neither cycles where the lifted box sits face on face with the table (corner
+      // rows) nor leaves the P2 start (bound push): 35 iterations with the P2 it solves
+      // first, 160 without.
       const std::size_t T = r.slices.size();
-      EXPECT_LT((r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt, 0.05);
-      // No cycling where the lifted box sits face on face with the table (corner rows) and
-      // no slide away from the P2 start (bound push): 35 with the P2 it solves first, 160
-      // without either.
-      EXPECT_LT(r.iterations, 50) << r.briefReport();
+      const double endSpeed =
+          (r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt;
+      if (smooth) {
+        EXPECT_LT(endSpeed, 0.05);
+        EXPECT_LT(r.iterations, 50) << r.briefReport();
+      } else {
+        EXPECT_GT(endSpeed, 0.1);
+        EXPECT_GT(r.iterations, 100) << r.briefReport();
+      }
     }
   }
 }

@@ -6,7 +6,9 @@
 // Gauss-Newton plus the constraint curvature by differences; _Analytic takes it exactly
 // where the feature has an exact form; _GaussNewton leaves it out, which is the fallback;
 // _Long and _AnalyticLong add the long-cycle damping of optim::SolverOptions),
-// _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off.
+// _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off,
+// _Smooth turns on the smooth P3 options (corner rows, the rest term, the warm-start bound
+// push; off by default because they lose puzzle solutions, docs/pathopt.md).
 
 #include <benchmark/benchmark.h>
 
@@ -40,7 +42,7 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped };
+enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped, kSmooth };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
@@ -51,6 +53,11 @@ PathOptions options(Variant v, int slices) {
   if (v == Variant::kAnalyticLong || v == Variant::kLong) o.solver.longCycleDamping = true;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
+  if (v == Variant::kSmooth) {
+    o.collisionVertexRows = true;
+    o.pathToRest = true;
+    o.pathBoundPush = 1e-4;
+  }
   return o;
 }
 
@@ -129,6 +136,10 @@ void BM_P3_GraspPlace_Undamped(benchmark::State& s) {
   run(s, BoundLevel::kPath, Variant::kUndamped, static_cast<int>(s.range(0)));
 }
 
+void BM_P3_GraspPlace_Smooth(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kSmooth, static_cast<int>(s.range(0)));
+}
+
 BENCHMARK(BM_P1_GraspPlace)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
@@ -146,6 +157,7 @@ BENCHMARK(BM_P2_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_AnalyticLong)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Long)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Long)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_P3_GraspPlace_Smooth)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
