@@ -159,6 +159,11 @@ struct PathOptions {
   /// Off by default: measured on RSS'18 p1 and p2 it did not make P3 feasible where the
   /// straight line failed (docs/pathopt.md, "Pushes").
   bool pushContactInit = false;
+  /// P3 initialisation of a throw: over the phase that holds the object before its release,
+  /// the robot joints swing it from rest to its release point with the velocity its flight
+  /// starts with (a cubic in time; damped least squares per slice), instead of releasing it
+  /// from the still hand of the P2 keyframes.
+  bool throwWindUp = true;
   /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
   /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
   /// P3 then starts from the shortcut and resampled paths instead of straight lines.

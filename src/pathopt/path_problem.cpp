@@ -54,6 +54,11 @@ struct PathProblem::Impl {
 
   const FrameMode& mode(int t, int f) const { return model.modes[ctx->epoch(t)][f]; }
   int switchSliceOfEpoch(int e) const { return e <= 0 ? -1 : layout.switchSlice[e - 1]; }
+  /// P1/P2: slice t is the second slice of a switch, the same instant as t-1.
+  bool instantAfter(int t) const {
+    return !isP3() && t > 0 &&
+           std::count(layout.switchSlice.begin(), layout.switchSlice.end(), t) > 0;
+  }
   bool jointIn(int t, int f, int gen) const {
     return t >= 0 && ctx->config(t).findBlock(f, gen) >= 0;
   }
@@ -107,6 +112,9 @@ struct PathProblem::Impl {
   /// P3 initialisation: along every push, the robot joints that keep the pusher's pose
   /// relative to the pushed object interpolated between the push's P2 keyframes.
   void keepPushContacts(const Impl& coarse, const Eigen::VectorXd& coarseX, Eigen::VectorXd& x) const;
+  /// P3 initialisation: before every throw, the robot joints that swing the thrown object
+  /// from rest to its release point at the velocity its flight starts with.
+  void windUpThrows(Eigen::VectorXd& x) const;
 };
 
 void PathProblem::Impl::addVariables() {
@@ -263,8 +271,12 @@ void PathProblem::Impl::addModeTerms() {
             if (!isP3())
               add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
           } else if (held) {
-            add(std::make_shared<internal::JointHold>(*ctx, t, f, std::vector<int>{3, 4, 5, 6}),
-                TermKind::kEquality);
+            // P2: the two slices of a switch are one instant, so a body flying through it
+            // keeps its position too (P2 has no flight dynamics; without this a thrown
+            // striker jumped a metre onto its target within the switch, RSS'18 p3).
+            std::vector<int> entries{3, 4, 5, 6};
+            if (instantAfter(t)) entries = {0, 1, 2, 3, 4, 5, 6};
+            add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
             if (isP3() && !impulse)
               add(std::make_shared<internal::WorldAcceleration>(*ctx, t, f, g), TermKind::kEquality);
           }
@@ -279,14 +291,20 @@ void PathProblem::Impl::addModeTerms() {
             if (!isP3())
               add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
           } else if (held) {
-            add(std::make_shared<internal::JointHold>(*ctx, t, f, std::vector<int>{2}),
-                TermKind::kEquality);
             // P3: constant velocity slice by slice. P2: one velocity over the slide's
             // keyframes after the one that started it, except across an impulse (a
             // sliding striker or a second hit changes it there; P2 does not model that).
             const bool keyframes = !isP3() && jointIn(t - 2, f, m.generation) &&
                                    !impulseAt(t - 1, f);
-            if ((isP3() || keyframes) && !impulse)
+            const bool constantVelocity = (isP3() || keyframes) && !impulse;
+            // Where no velocity row links them, the two slices of a P2 switch (one instant)
+            // keep the slider in place, as for a flight.
+            std::vector<int> entries{2};
+            if (!constantVelocity && instantAfter(t))
+              for (int i = 0; i < cfg.frame(f).joint.dim(); ++i)
+                if (i != 2) entries.push_back(i);
+            add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
+            if (constantVelocity)
               add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
                   TermKind::kEquality);
           }
@@ -745,16 +763,18 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
     if (I.pushAngleVars[j] >= 0 && C.pushAngleVars[j] >= 0)
       x[I.pushAngleVars[j]] = coarseX[C.pushAngleVars[j]];
   if (I.options.pushContactInit) I.keepPushContacts(C, coarseX, x);
+  if (I.options.throwWindUp) I.windUpThrows(x);
   return x;
 }
 
 namespace {
 
 /// Damped least-squares steps of the robot joints `robotQ` of q until frame f of `state`
-/// reaches `target` (position and rotation), within the joint limits [lo, hi].
+/// reaches `target` (position and rotation, the rotation error in radians weighted by
+/// rotationWeight against metres), within the joint limits [lo, hi].
 void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
                const std::vector<int>& robotQ, const Eigen::VectorXd& lo,
-               const Eigen::VectorXd& hi, Eigen::VectorXd& q) {
+               const Eigen::VectorXd& hi, Eigen::VectorXd& q, double rotationWeight = 1.0) {
   const int m = static_cast<int>(robotQ.size());
   Eigen::MatrixXd Jp, Jw;
   for (int it = 0; it < 50; ++it) {
@@ -763,14 +783,14 @@ void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = target.pos - P.pos;
     const Eigen::AngleAxisd aa(target.rot * P.rot.conjugate());
-    e.tail<3>() = aa.angle() * aa.axis();
+    e.tail<3>() = rotationWeight * aa.angle() * aa.axis();
     if (e.norm() < 1e-9) return;
     state.jacobianPosition(f, Eigen::Vector3d::Zero(), Jp);
     state.jacobianAngular(f, Jw);
     Eigen::MatrixXd J(6, m);
     for (int k = 0; k < m; ++k) {
       J.block<3, 1>(0, k) = Jp.col(robotQ[k]);
-      J.block<3, 1>(3, k) = Jw.col(robotQ[k]);
+      J.block<3, 1>(3, k) = rotationWeight * Jw.col(robotQ[k]);
     }
     const Eigen::MatrixXd A = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
     const Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
@@ -853,6 +873,67 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
                      target.rot * contactLocal;
         const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
         reachPose(st, fm.pusher, target, model.robotQ, lo, hi, q);
+        x.segment(layout.varOffset[t], n) = q;
+        previousLine = line;
+        previous = q;
+      }
+    }
+  }
+}
+
+void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
+  // P2 holds the robot at rest at its keyframes, so the interpolated start releases a thrown
+  // object from a still hand at the velocity of its flight: the switch rule's
+  // zero-acceleration row at the release is then off by that velocity over one slice, and P3
+  // has to invent the whole swing. Here the held object follows the cubic from rest at the
+  // start of the holding phase to its release point with the flight's first velocity (a
+  // back-swing of about 0.15 T v), and the robot joints follow it slice by slice.
+  const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
+  for (int j = 0; j < model.numSteps; ++j) {
+    const int s = layout.switchSlice[j];
+    const int first = j == 0 ? 0 : layout.switchSlice[j - 1];
+    if (s < 1 || s + 1 >= layout.numSlices || first < 0 || first >= s - 1) continue;
+    for (int f : model.switchedFrames[j]) {
+      const FrameMode& before = model.modes[j][f];
+      if (before.kind != ModeKind::kStable || mode(s, f).kind != ModeKind::kFree ||
+          impulseAt(s, f) || before.parent < 0)
+        continue;
+      const auto& heldCfg = ctx->config(s - 1);
+      bool moved = false;  // held by something the robot moves
+      for (int d : heldCfg.dofsOf(before.parent)) moved = moved || robot.count(d) > 0;
+      if (!moved || layout.epoch[s + 1] != layout.epoch[s]) continue;
+      auto positionAt = [&](int t) {
+        geometry::SceneState st(ctx->config(t));
+        st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
+        return st.pose(f).pos;
+      };
+      const Eigen::Vector3d release = positionAt(s);
+      const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
+      const Eigen::Vector3d start = positionAt(first);
+      const double t0 = layout.time[first], T = layout.time[s] - t0;
+      std::optional<Eigen::VectorXd> previousLine, previous;
+      for (int t = first; t < s; ++t) {
+        if (layout.epoch[t] != layout.epoch[s - 1]) continue;
+        const auto& cfg = ctx->config(t);
+        const int n = ctx->numQ(t);
+        const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
+        Eigen::VectorXd q = line;
+        if (previous && previous->size() == n)
+          for (int i : model.robotQ) q[i] = (*previous)[i] + line[i] - (*previousLine)[i];
+        const double a = (layout.time[t] - t0) / T;
+        const double h01 = a * a * (3 - 2 * a), h11 = a * a * (a - 1);
+        geometry::SceneState st(cfg);
+        st.setQ(line);
+        geometry::Pose target = st.pose(f);
+        target.pos = (1 - h01) * start + h01 * release + h11 * T * v;
+        // Only a downward release may swing from above: a hand rising to the release would
+        // come from below it (through the table, for an object picked up from it).
+        if (v.z() > 0) target.pos.z() = (1 - h01) * start.z() + h01 * release.z();
+        const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
+        st.setQ(q);
+        // The release velocity is what matters; an arm with fewer than six joints cannot
+        // keep the hand's orientation as well.
+        reachPose(st, f, target, model.robotQ, lo, hi, q, 0.1);
         x.segment(layout.varOffset[t], n) = q;
         previousLine = line;
         previous = q;
