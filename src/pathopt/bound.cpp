@@ -266,6 +266,21 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
         const double left = o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0;
         BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &coarse, &xc, left);
         rp.iterations += coarseIterations;
+        // Collision pairs were chosen near the initial guess; a path that went elsewhere (a
+        // struck ball sliding another way) can meet pairs the program does not have. Add
+        // those near the solution and, where one is violated, solve again from there.
+        for (int round = 0; round < o.collisionRechecks && rp.feasible && o.collisionAvoidance;
+             ++round) {
+          const Eigen::VectorXd xs = static_cast<const CoarseSolution*>(rp.internal.get())->x;
+          PathProblem recheck(scene, skeleton, BoundLevel::kPath, o, &coarse, &xc, &xs);
+          BoundResult at = resultAt(recheck, xs, o);
+          if (at.feasible) break;
+          const double more = o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0;
+          BoundResult again = solveBuilt(recheck, xs, o, more);
+          again.iterations += rp.iterations;
+          again.message += " (collision pairs re-chosen at the solution)";
+          rp = std::move(again);
+        }
         return rp;
       };
       r = path(options, initialisation);

@@ -27,6 +27,7 @@ std::string PathOptions::validate() const {
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";
   if (restarts < 0) out << "restarts must be >= 0. ";
   if (contactSides < 0) out << "contactSides must be >= 0. ";
+  if (collisionRechecks < 0) out << "collisionRechecks must be >= 0. ";
   if (guidedIterations < 1 || endOnGuidedIterations < 1)
     out << "guidedIterations and endOnGuidedIterations must be positive. ";
   if (!(restartNoise >= 0)) out << "restartNoise must be >= 0. ";

@@ -164,6 +164,10 @@ struct PathOptions {
   /// starts with (a cubic in time; damped least squares per slice), instead of releasing it
   /// from the still hand of the P2 keyframes.
   bool throwWindUp = true;
+  /// P3: after a feasible solve, collision pairs are chosen again near the solution (they
+  /// were chosen near the initial guess); where one of the new pairs is violated, P3 is
+  /// solved again from the solution, at most this many times.
+  int collisionRechecks = 2;
   /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
   /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
   /// P3 then starts from the shortcut and resampled paths instead of straight lines.

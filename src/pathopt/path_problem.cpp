@@ -101,6 +101,8 @@ struct PathProblem::Impl {
   void addModeTerms();
   void addEffectTerms();
   void addCollisionTerms();
+  /// Also choose collision pairs at this point (PathProblem's collisionsAlsoAt), or null.
+  const Eigen::VectorXd* collisionsAlsoAt = nullptr;
   void addCollisionPair(int t, const geometry::SceneState& st, int a, int b);
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
   std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
@@ -187,6 +189,22 @@ std::optional<internal::ImpulseWindow> PathProblem::Impl::impulseWindow(
   w.cy = {-1.0 / T, 1.0 / T};
   w.cx = {0.0, 0.0};
   if (after == ModeKind::kFree) w.constY = Eigen::Vector3d(0, 0, 0.5 * options.gravity * T);
+  // A flying striker (a thrown stick): its velocities just before and just after the hit
+  // from the ballistic arcs through its keyframes, so that P2's exchange conserves momentum
+  // too. Without them P2 let the striker fly back the way it came.
+  const int x = model.configs[layout.epoch[s - 1]].bodyRoot(c.frames[0]);
+  const FrameMode& xb = mode(s - 1, x);
+  const FrameMode& xa = mode(s, x);
+  if (s >= 2 && xb.kind == ModeKind::kFree && xa.kind == ModeKind::kFree &&
+      jointIn(s - 2, x, xb.generation) && jointIn(s - 1, x, xb.generation) &&
+      jointIn(s + 1, x, xa.generation) && !impulseAt(s - 1, x)) {
+    const double T1 = layout.time[s - 1] - layout.time[s - 2];
+    w.slices = {s - 2, s - 1, s, s + 1};
+    w.contact = 2;
+    w.cy = {0.0, 0.0, -1.0 / T, 1.0 / T};
+    w.cx = {1.0 / T1, -1.0 / T1, -1.0 / T, 1.0 / T};
+    w.constX = Eigen::Vector3d(0, 0, 0.5 * options.gravity * (T1 + T));
+  }
   return w;
 }
 
@@ -399,8 +417,12 @@ void PathProblem::Impl::addEffectTerms() {
             const int before = t - 1;
             const FrameMode& mx = mode(before, model.configs[ctx->epoch(before)].bodyRoot(a));
             const FrameMode& mxa = mode(before, a);
-            const bool dynamic = isP3() && (mx.kind == ModeKind::kFree || mx.kind == ModeKind::kSlide ||
-                                            mxa.kind == ModeKind::kFree || mxa.kind == ModeKind::kSlide);
+            // P2 knows the striker's velocity only for a flight (impulseWindow).
+            const bool flying = std::any_of(window->cx.begin(), window->cx.end(),
+                                            [](double v) { return v != 0.0; });
+            const bool dynamic = isP3() ? (mx.kind == ModeKind::kFree || mx.kind == ModeKind::kSlide ||
+                                           mxa.kind == ModeKind::kFree || mxa.kind == ModeKind::kSlide)
+                                        : flying;
             const FrameMode& my = mode(t, b);
             const int support = my.kind == ModeKind::kSlide ? my.parent : -1;
             add(std::make_shared<internal::Impulse>(*ctx, *window, a, b, lambda,
@@ -459,7 +481,10 @@ void PathProblem::Impl::addCollisionTerms() {
         if (m.pusher >= 0) mark(f, m.pusher);
         const FrameMode& before = model.modes[j][f];
         if (before.parent >= 0) mark(f, before.parent);
-        for (int g : restingOn[f]) mark(f, g);
+        // What it rested on in the scene only while it still rests there as loaded: a stick
+        // picked up from the table and thrown later must not pass through the table then.
+        if (before.since == 0)
+          for (int g : restingOn[f]) mark(f, g);
       }
     }
     for (int f = 0; f < cfg.numFrames(); ++f) {
@@ -468,11 +493,22 @@ void PathProblem::Impl::addCollisionTerms() {
       if (m.parent >= 0) mark(f, m.parent);
       if (m.pusher >= 0) mark(f, m.pusher);
     }
-    for (auto [a, b] : bp.candidatePairs(options.collisionCandidateDistance)) {
+    auto pairs = bp.candidatePairs(options.collisionCandidateDistance);
+    if (collisionsAlsoAt) {
+      // A solution that left the guess's neighbourhood (a struck ball sliding elsewhere)
+      // meets pairs the guess did not have near.
+      const std::set<std::pair<int, int>> seen(pairs.begin(), pairs.end());
+      collision::BroadPhase other(cfg);
+      other.update(ctx->state(t, *collisionsAlsoAt));
+      for (auto p : other.candidatePairs(options.collisionCandidateDistance))
+        if (!seen.count(p)) pairs.push_back(p);
+    }
+    const auto& st0 = ctx->state(t, x0);
+    for (auto [a, b] : pairs) {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       if (touching.count({std::min(ra, rb), std::max(ra, rb)})) continue;
       if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) continue;
-      addCollisionPair(t, st, a, b);
+      addCollisionPair(t, st0, a, b);
     }
   }
 }
@@ -551,8 +587,9 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
 
 PathProblem::PathProblem(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
                          const PathOptions& options, const PathProblem* coarse,
-                         const Eigen::VectorXd* coarseX)
+                         const Eigen::VectorXd* coarseX, const Eigen::VectorXd* collisionsAlsoAt)
     : impl_(std::make_unique<Impl>()) {
+  impl_->collisionsAlsoAt = collisionsAlsoAt;
   const std::string invalid = options.validate();
   if (!invalid.empty()) throw std::invalid_argument(invalid);
   if (skeleton.steps.empty()) throw std::invalid_argument("empty skeleton");
@@ -561,6 +598,7 @@ PathProblem::PathProblem(const geometry::Scene& scene, const Skeleton& skeleton,
   impl_->model = internal::buildSkeletonModel(scene, skeleton);
   impl_->layout = internal::buildSliceLayout(impl_->model, level, options);
   impl_->build(coarse, coarseX, *this);
+  impl_->collisionsAlsoAt = nullptr;
 }
 
 PathProblem::~PathProblem() = default;
@@ -907,10 +945,10 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
         st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
         return st.pose(f).pos;
       };
-      const Eigen::Vector3d release = positionAt(s);
-      const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
       const Eigen::Vector3d start = positionAt(first);
       const double t0 = layout.time[first], T = layout.time[s] - t0;
+      const Eigen::Vector3d release = positionAt(s);
+      const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
       std::optional<Eigen::VectorXd> previousLine, previous;
       for (int t = first; t < s; ++t) {
         if (layout.epoch[t] != layout.epoch[s - 1]) continue;
@@ -927,13 +965,13 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
         geometry::Pose target = st.pose(f);
         target.pos = (1 - h01) * start + h01 * release + h11 * T * v;
         // Only a downward release may swing from above: a hand rising to the release would
-        // come from below it (through the table, for an object picked up from it).
+        // come from below it (through the table, for an object picked up from it). Raising
+        // the release point instead (to where the swing stays above the pick-up height, the
+        // flight re-drawn from there) lost more P3s than it won (docs/pathopt.md).
         if (v.z() > 0) target.pos.z() = (1 - h01) * start.z() + h01 * release.z();
         const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
         st.setQ(q);
-        // The release velocity is what matters; an arm with fewer than six joints cannot
-        // keep the hand's orientation as well.
-        reachPose(st, f, target, model.robotQ, lo, hi, q, 0.1);
+        reachPose(st, f, target, model.robotQ, lo, hi, q);
         x.segment(layout.varOffset[t], n) = q;
         previousLine = line;
         previous = q;

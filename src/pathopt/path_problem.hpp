@@ -41,9 +41,13 @@ class PathProblem {
   /// slice starts at its epoch's configuration at the scene's q0. Throws
   /// std::invalid_argument when the skeleton does not fit the scene (message names the step
   /// and frame) or the options are invalid. The scene must outlive the problem.
+  /// Collision pairs are those near at the initial guess and, when `collisionsAlsoAt` is
+  /// given (a point of this program, e.g. a solution far from the guess), also those near
+  /// there; the pointer is used during construction only.
   PathProblem(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
               const PathOptions& options, const PathProblem* coarse = nullptr,
-              const Eigen::VectorXd* coarseX = nullptr);
+              const Eigen::VectorXd* coarseX = nullptr,
+              const Eigen::VectorXd* collisionsAlsoAt = nullptr);
   ~PathProblem();
   PathProblem(const PathProblem&) = delete;
   PathProblem& operator=(const PathProblem&) = delete;
