@@ -63,6 +63,7 @@ int run(int argc, char** argv) {
   double timeLimit = 60, phaseDuration = 0.5;
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
+  int coarsePath = pathopt::PathOptions().coarsePathSlices;
 #ifdef CORVID_LGP_HAVE_PATHOPT
   int poseRestarts = pathopt::PathOptions{}.restarts;
 #else
@@ -86,6 +87,10 @@ int run(int argc, char** argv) {
   args.option("threads", &threads, "parallel bound solves (0 = all cores)", 0, 1024);
   args.option("steps-per-phase", &stepsPerPhase, "P3 slices per action phase", 2, 1000);
   args.option("phase-duration", &phaseDuration, "seconds per action phase", 0.01, 100);
+  args.option("coarse-path", &coarsePath,
+              "P3 first solved with this many slices per phase, the full path started from it "
+              "when feasible (0 = off; docs/pathopt.md)",
+              0, 1000);
   args.option("p1-time-limit", &levelLimit[0], "CPU seconds per P1 solve (of its thread)", 0.01, 1e5);
   args.option("p2-time-limit", &levelLimit[1], "CPU seconds per P2 solve (of its thread)", 0.01, 1e5);
   args.option("p3-time-limit", &levelLimit[2], "CPU seconds per P3 solve (of its thread; it starts from its node's P2)", 0.01,
@@ -169,6 +174,7 @@ int run(int argc, char** argv) {
 
   pathopt::PathOptions po;
   po.slicesPerPhase = stepsPerPhase;
+  po.coarsePathSlices = coarsePath;
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;

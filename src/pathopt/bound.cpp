@@ -140,7 +140,8 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   PathProblem pp(scene, skeleton, level, options, coarse, coarseX);
   Eigen::VectorXd x0 = pp.initialGuess();
   std::string init;
-  if (level == BoundLevel::kPath && options.omplInit && coarseX) {
+  if (level == BoundLevel::kPath && options.omplInit && coarse && coarseX &&
+      coarse->level() == BoundLevel::kSequence) {
     OmplInitReport rep;
     x0 = omplInitialGuess(scene, skeleton, options, *coarseX, x0, &rep);
     init = " (" + rep.summary() + ")";
@@ -263,24 +264,61 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           xc = static_cast<const CoarseSolution*>(rc.internal.get())->x;
           coarseIterations = rc.iterations;
         }
-        const double left = o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0;
-        BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &coarse, &xc, left);
-        rp.iterations += coarseIterations;
+        auto left = [&] { return o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0.0; };
         // Collision pairs were chosen near the initial guess; a path that went elsewhere (a
-        // struck ball sliding another way) can meet pairs the program does not have. Add
-        // those near the solution and, where one is violated, solve again from there.
-        for (int round = 0; round < o.collisionRechecks && rp.feasible && o.collisionAvoidance;
-             ++round) {
-          const Eigen::VectorXd xs = static_cast<const CoarseSolution*>(rp.internal.get())->x;
-          PathProblem recheck(scene, skeleton, BoundLevel::kPath, o, &coarse, &xc, &xs);
-          BoundResult at = resultAt(recheck, xs, o);
-          if (at.feasible) break;
-          const double more = o.timeLimit > 0 ? std::max(1e-3, o.timeLimit - elapsed()) : 0;
-          BoundResult again = solveBuilt(recheck, xs, o, more);
-          again.iterations += rp.iterations;
-          again.message += " (collision pairs re-chosen at the solution)";
-          rp = std::move(again);
+        // struck ball sliding another way, a forearm swung into the table) can meet pairs
+        // the program does not have. Add those near the solution and, where one is violated,
+        // solve again from there.
+        auto recheck = [&](BoundResult& rp, const PathOptions& op, const PathProblem& from,
+                           const Eigen::VectorXd& fromX) {
+          for (int round = 0; round < op.collisionRechecks && rp.feasible && op.collisionAvoidance;
+               ++round) {
+            const Eigen::VectorXd xs = static_cast<const CoarseSolution*>(rp.internal.get())->x;
+            PathProblem again(scene, skeleton, BoundLevel::kPath, op, &from, &fromX, &xs);
+            if (resultAt(again, xs, op).feasible) break;
+            BoundResult ra = solveBuilt(again, xs, op, left());
+            ra.iterations += rp.iterations;
+            ra.message += " (collision pairs re-chosen at the solution)";
+            rp = std::move(ra);
+          }
+        };
+        // The full path from `from` (P2, or a coarser P3) and its point fromX.
+        auto full = [&](const PathProblem& from, const Eigen::VectorXd& fromX) {
+          BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &from, &fromX, left());
+          recheck(rp, o, from, fromX);
+          return rp;
+        };
+        int extra = coarseIterations;
+        std::string note;
+        if (o.coarsePathSlices > 0 && o.coarsePathSlices < o.slicesPerPhase) {
+          PathOptions oc = o;
+          oc.slicesPerPhase = o.coarsePathSlices;
+          oc.solver.maxIterations = std::min(o.solver.maxIterations, o.coarsePathIterations);
+          oc.curvatureFallback = false;
+          oc.omplInit = false;
+          PathProblem coarsePath(scene, skeleton, BoundLevel::kPath, oc, &coarse, &xc);
+          BoundResult rc = solveBuilt(coarsePath, coarsePath.initialGuess(), oc, left());
+          recheck(rc, oc, coarse, xc);
+          extra += rc.iterations;
+          if (rc.feasible) {
+            const Eigen::VectorXd xp = static_cast<const CoarseSolution*>(rc.internal.get())->x;
+            BoundResult rp = full(coarsePath, xp);
+            rp.iterations += extra;
+            if (rp.feasible) {
+              rp.message += " (from a path of " + std::to_string(oc.slicesPerPhase) + " slices per phase)";
+              return rp;
+            }
+            extra = rp.iterations;
+            note = " (from P2: the full path from the " + std::to_string(oc.slicesPerPhase) +
+                   "-slice path was infeasible)";
+          } else {
+            note = " (from P2: the " + std::to_string(oc.slicesPerPhase) + "-slice path was " +
+                   boundStatusName(rc.status) + ")";
+          }
         }
+        BoundResult rp = full(coarse, xc);
+        rp.iterations += extra;
+        rp.message += note;
         return rp;
       };
       r = path(options, initialisation);

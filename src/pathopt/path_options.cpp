@@ -28,6 +28,8 @@ std::string PathOptions::validate() const {
   if (restarts < 0) out << "restarts must be >= 0. ";
   if (contactSides < 0) out << "contactSides must be >= 0. ";
   if (collisionRechecks < 0) out << "collisionRechecks must be >= 0. ";
+  if (coarsePathSlices < 0) out << "coarsePathSlices must be >= 0. ";
+  if (coarsePathIterations < 1) out << "coarsePathIterations must be >= 1. ";
   if (guidedIterations < 1 || endOnGuidedIterations < 1)
     out << "guidedIterations and endOnGuidedIterations must be positive. ";
   if (!(restartNoise >= 0)) out << "restartNoise must be >= 0. ";

@@ -168,6 +168,12 @@ struct PathOptions {
   /// were chosen near the initial guess); where one of the new pairs is violated, P3 is
   /// solved again from the solution, at most this many times.
   int collisionRechecks = 2;
+  /// P3 coarse to fine: when > 0 (and below slicesPerPhase), P3 is first solved with this
+  /// many slices per phase (at most coarsePathIterations Ipopt iterations, no fallbacks);
+  /// when that is feasible, the full path starts from it instead of from P2. When either
+  /// fails, the full path is solved from P2 as without it.
+  int coarsePathSlices = 0;
+  int coarsePathIterations = 150;
   /// Before P3: make the robot's motion between consecutive P2 keyframes collision-free
   /// with OMPL's RRTConnect in joint space (held objects attached, pathopt/ompl_init.hpp);
   /// P3 then starts from the shortcut and resampled paths instead of straight lines.

@@ -765,8 +765,9 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
                                              const Eigen::VectorXd& coarseX) const {
   const Impl& I = *impl_;
   const Impl& C = *coarse.impl_;
-  if (C.layout.level != BoundLevel::kSequence || C.model.numSteps != I.model.numSteps)
-    throw std::invalid_argument("interpolateFrom: needs a P2 problem of the same skeleton");
+  const bool fromSequence = C.layout.level == BoundLevel::kSequence;
+  if ((!fromSequence && C.layout.level != BoundLevel::kPath) || C.model.numSteps != I.model.numSteps)
+    throw std::invalid_argument("interpolateFrom: needs a P2 or P3 problem of the same skeleton");
   Eigen::VectorXd x = I.x0;
   const int K = I.model.numSteps;
   for (int t = 0; t < I.layout.numSlices; ++t) {
@@ -781,13 +782,47 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
     Eigen::VectorXd q = keys.front().second;
     const double time = I.layout.time[t];
     if (keys.size() >= 2) {
-      const double t0 = keys.front().first, t1 = keys.back().first;
+      // Between the two keys around this time (P2 has two per epoch; a coarser P3 more).
+      size_t k = 0;
+      while (k + 2 < keys.size() && keys[k + 1].first <= time) ++k;
+      const double t0 = keys[k].first, t1 = keys[k + 1].first;
       const double a = t1 > t0 ? std::clamp((time - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
-      q = (1 - a) * keys.front().second + a * keys.back().second;
+      q = (1 - a) * keys[k].second + a * keys[k + 1].second;
+      if (!fromSequence && t1 > t0) {
+        // A coarser path: Catmull-Rom between its slices (a linear interpolation has kinks
+        // at every coarse slice, which the finer slices' acceleration rows read as jumps of
+        // the coarse velocity over the fine step); one-sided tangents at the epoch's ends,
+        // and past its last coarse slice (the fine epoch ends up to one coarse step later)
+        // the last tangent's line.
+        const double h = t1 - t0;
+        auto tangent = [&](size_t i) -> Eigen::VectorXd {
+          const size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < keys.size() ? i + 1 : i;
+          return (keys[hi].second - keys[lo].second) / (keys[hi].first - keys[lo].first);
+        };
+        const double u = (time - t0) / h;
+        if (u <= 1) {
+          const double h10 = u * (1 - u) * (1 - u), h11 = u * u * (u - 1);
+          const double h01 = u * u * (3 - 2 * u);
+          q = (1 - h01) * keys[k].second + h01 * keys[k + 1].second + h * h10 * tangent(k) +
+              h * h11 * tangent(k + 1);
+        } else {
+          q = keys[k + 1].second + (time - t1) * tangent(k + 1);
+        }
+        // Flights: the straight line through the two slices plus the sag (below), exact
+        // between and beyond ballistic slices.
+        const auto& cfg = I.ctx->config(t);
+        for (int f = 0; f < cfg.numFrames(); ++f) {
+          if (I.mode(t, f).kind != ModeKind::kFree || cfg.qStart(f) < 0) continue;
+          if (cfg.frame(f).joint.type != geometry::JointType::kFree || cfg.frame(f).parent >= 0) continue;
+          const int qs = cfg.qStart(f);
+          q.segment<3>(qs) = (1 - u) * keys[k].second.segment<3>(qs) + u * keys[k + 1].second.segment<3>(qs);
+          q[qs + 2] += 0.5 * I.options.gravity * (time - t0) * (t1 - time);
+        }
+      }
       // Objects in free flight between the keyframes follow the ballistic arc through both
       // (the straight line plus the gravity sag), so P3 starts on its dynamics.
       const auto& cfg = I.ctx->config(t);
-      for (int f = 0; f < cfg.numFrames(); ++f) {
+      for (int f = 0; f < cfg.numFrames() && fromSequence; ++f) {
         if (I.mode(t, f).kind != ModeKind::kFree || cfg.qStart(f) < 0) continue;
         if (cfg.frame(f).joint.type != geometry::JointType::kFree || cfg.frame(f).parent >= 0) continue;
         const double tc = std::clamp(time, t0, t1);
@@ -800,6 +835,13 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
   for (int j = 0; j < K; ++j)
     if (I.pushAngleVars[j] >= 0 && C.pushAngleVars[j] >= 0)
       x[I.pushAngleVars[j]] = coarseX[C.pushAngleVars[j]];
+  if (!fromSequence) {
+    // A coarser path already has its swings, pushes and impulses (velocity changes, the
+    // same at any slice length).
+    for (size_t i = 0; i < I.lambdaVars.size() && i < C.lambdaVars.size(); ++i)
+      if (I.lambdaVars[i] >= 0 && C.lambdaVars[i] >= 0) x[I.lambdaVars[i]] = coarseX[C.lambdaVars[i]];
+    return x;
+  }
   if (I.options.pushContactInit) I.keepPushContacts(C, coarseX, x);
   if (I.options.throwWindUp) I.windUpThrows(x);
   return x;

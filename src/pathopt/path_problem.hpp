@@ -68,7 +68,9 @@ class PathProblem {
   double constantViolation() const;
   /// World poses and modes of every frame at every slice, for the decision vector x.
   std::vector<SliceState> sliceStates(const Eigen::VectorXd& x) const;
-  /// The P3 initial guess interpolated from a P2 problem of the same skeleton and its x.
+  /// The P3 initial guess interpolated from a P2 problem of the same skeleton and its x, or
+  /// from a P3 problem of it at another slice count (piecewise linear between its slices,
+  /// ballistic between them for flights, impulses copied).
   Eigen::VectorXd interpolateFrom(const PathProblem& coarse, const Eigen::VectorXd& coarseX) const;
   /// Index of the first variable of slice t, and the number of q entries of that slice.
   int sliceVariable(int t) const;

@@ -193,5 +193,46 @@ TEST(PhysicsThrows, CollisionPairsCanBeChosenAtAPointFarFromTheGuess) {
   EXPECT_NEAR(collisionViolation(rechosen, x0), collisionViolation(guess, x0), 1e-12);
 }
 
+TEST(PhysicsThrows, FullPathStartsFromACoarserPath) {
+  // The full path (10 slices per phase) starts from a solved path of 4 slices per phase:
+  // on the coarse solution wherever their slices meet, and solveBound takes that route
+  // when coarsePathSlices is set.
+  const ThrowHitSlide c;
+  const Scene& scene = c.scene;
+  const Skeleton& sk = c.skeleton;
+  PathOptions o = testOptions();
+  PathProblem p2(scene, sk, BoundLevel::kSequence, o);
+  const optim::SolverResult s2 = optim::solve(p2.problem(), p2.initialGuess(), o.solver);
+  ASSERT_EQ(s2.status, optim::SolverStatus::kConverged);
+  PathOptions oc = o;
+  oc.slicesPerPhase = 4;
+  PathProblem coarse(scene, sk, BoundLevel::kPath, oc, &p2, &s2.x);
+  const optim::SolverResult sc = optim::solve(coarse.problem(), coarse.initialGuess(), oc.solver);
+  ASSERT_EQ(sc.status, optim::SolverStatus::kConverged);
+  PathProblem fromP2(scene, sk, BoundLevel::kPath, o, &p2, &s2.x);
+  PathProblem fromPath(scene, sk, BoundLevel::kPath, o, &coarse, &sc.x);
+  ASSERT_EQ(fromPath.problem().numVariables(), fromP2.problem().numVariables());
+  // Every slice of the coarse path is a slice of the fine one (4 and 10 slices per phase
+  // meet every half phase): there the start is the coarse solution.
+  const auto cs = coarse.sliceStates(sc.x), fs = fromPath.sliceStates(fromPath.initialGuess());
+  const int ball = scene.index("ball");
+  for (size_t c = 1; c < cs.size(); c += 2) {
+    const size_t f = static_cast<size_t>(std::lround(cs[c].time / fromPath.dt())) - 1;
+    ASSERT_LT(f, fs.size());
+    ASSERT_NEAR(fs[f].time, cs[c].time, 1e-9);
+    EXPECT_LT((fs[f].poses[ball].pos - cs[c].poses[ball].pos).norm(), 1e-9) << "slice " << f;
+  }
+  // From there the full path converges in fewer iterations than from P2 (12 against 56).
+  const optim::SolverResult zc = optim::solve(fromPath.problem(), fromPath.initialGuess(), o.solver);
+  const optim::SolverResult zp = optim::solve(fromP2.problem(), fromP2.initialGuess(), o.solver);
+  EXPECT_EQ(zc.status, optim::SolverStatus::kConverged);
+  EXPECT_EQ(zp.status, optim::SolverStatus::kConverged);
+  EXPECT_LT(2 * zc.iterations, zp.iterations);
+  o.coarsePathSlices = 4;
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, o);
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  EXPECT_NE(r.message.find("from a path of 4 slices per phase"), std::string::npos) << r.message;
+}
+
 }  // namespace
 }  // namespace corvid::pathopt
