@@ -34,7 +34,8 @@ class PathoptWorker : public BoundWorker {
     out.iterations = r->iterations;
     out.seconds = r->seconds;
     out.status = pathopt::boundStatusName(r->status);
-    if (!r->message.empty() && !r->feasible) out.status += ": " + r->message;
+    // Also for feasible bounds: which restart, contact side or fallback found the point.
+    if (!r->message.empty()) out.status += ": " + r->message;
     if (!r->feasible && !r->worstTerms.empty()) {
       // What to look at first when a skeleton one expected to work fails.
       out.status += "; worst:";
