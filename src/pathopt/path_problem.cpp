@@ -881,6 +881,28 @@ void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
   }
 }
 
+/// The robot joints of consecutive slices solved one after the other (reachPose per slice):
+/// each slice starts from the previous slice's solution moved by the interpolated start's
+/// own step, so the chain stays continuous.
+class SliceChain {
+ public:
+  explicit SliceChain(const std::vector<int>& robotQ) : robotQ_(robotQ) {}
+  Eigen::VectorXd start(const Eigen::VectorXd& line) const {
+    Eigen::VectorXd q = line;
+    if (solved_ && solved_->size() == line.size())
+      for (int i : robotQ_) q[i] = (*solved_)[i] + line[i] - (*line_)[i];
+    return q;
+  }
+  void solved(const Eigen::VectorXd& line, const Eigen::VectorXd& q) {
+    line_ = line;
+    solved_ = q;
+  }
+
+ private:
+  const std::vector<int>& robotQ_;
+  std::optional<Eigen::VectorXd> line_, solved_;
+};
+
 }  // namespace
 
 void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& coarseX,
@@ -924,15 +946,13 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
         rel[k].pos = py.rot.conjugate() * (px.pos + px.rot * contactLocal - py.pos);
       }
       const double t0 = C.layout.time[keys.front()], t1 = C.layout.time[keys.back()];
-      std::optional<Eigen::VectorXd> previousLine, previous;
+      SliceChain chain(model.robotQ);
       for (int t = 0; t < layout.numSlices; ++t) {
         if (layout.epoch[t] != e || mode(t, f).kind != ModeKind::kPush) continue;
         const auto& cfg = ctx->config(t);
         const int n = ctx->numQ(t);
         const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
-        Eigen::VectorXd q = line;
-        if (previous && previous->size() == n)
-          for (int i : model.robotQ) q[i] = (*previous)[i] + line[i] - (*previousLine)[i];
+        Eigen::VectorXd q = chain.start(line);
         const double lin = t1 > t0 ? std::clamp((layout.time[t] - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
         // The object starts and ends the push at rest (smoothstep in time): the switch rule
         // wants zero acceleration where the push starts and where the object is next grasped
@@ -954,8 +974,7 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
         const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
         reachPose(st, fm.pusher, target, model.robotQ, lo, hi, q);
         x.segment(layout.varOffset[t], n) = q;
-        previousLine = line;
-        previous = q;
+        chain.solved(line, q);
       }
     }
   }
@@ -991,15 +1010,13 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
       const double t0 = layout.time[first], T = layout.time[s] - t0;
       const Eigen::Vector3d release = positionAt(s);
       const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
-      std::optional<Eigen::VectorXd> previousLine, previous;
+      SliceChain chain(model.robotQ);
       for (int t = first; t < s; ++t) {
         if (layout.epoch[t] != layout.epoch[s - 1]) continue;
         const auto& cfg = ctx->config(t);
         const int n = ctx->numQ(t);
         const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
-        Eigen::VectorXd q = line;
-        if (previous && previous->size() == n)
-          for (int i : model.robotQ) q[i] = (*previous)[i] + line[i] - (*previousLine)[i];
+        Eigen::VectorXd q = chain.start(line);
         const double a = (layout.time[t] - t0) / T;
         const double h01 = a * a * (3 - 2 * a), h11 = a * a * (a - 1);
         geometry::SceneState st(cfg);
@@ -1015,8 +1032,7 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
         st.setQ(q);
         reachPose(st, f, target, model.robotQ, lo, hi, q);
         x.segment(layout.varOffset[t], n) = q;
-        previousLine = line;
-        previous = q;
+        chain.solved(line, q);
       }
     }
   }

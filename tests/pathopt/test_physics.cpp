@@ -7,6 +7,7 @@
 #include "collision/signed_distance.hpp"
 #include "io/scene_loader.hpp"
 #include "pathopt/bound.hpp"
+#include "test_programs.hpp"
 #include "test_scenes.hpp"
 
 namespace corvid::pathopt {
@@ -18,12 +19,6 @@ Eigen::Vector3d pos(const BoundResult& r, int t, int frame) { return r.slices.at
 
 Eigen::Vector3d velocityChange(const BoundResult& r, int t, int f) {
   return (pos(r, t, f) - 2 * pos(r, t - 1, f) + pos(r, t - 2, f)) / r.dt;
-}
-
-PathOptions testOptions() {
-  PathOptions o;
-  o.slicesPerPhase = 10;
-  return o;
 }
 
 TEST(Physics, ThrownBallFollowsGravityAndReachesTheTarget) {

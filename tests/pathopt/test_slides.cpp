@@ -6,6 +6,7 @@
 #include "optim/problem.hpp"
 #include "pathopt/bound.hpp"
 #include "pathopt/path_problem.hpp"
+#include "test_programs.hpp"
 #include "test_scenes.hpp"
 
 namespace corvid::pathopt {
@@ -20,18 +21,6 @@ struct HitSlideThenPlace {
   Skeleton skeleton{{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"),
                      place("gripper", "ball", "table"), land("ball2", "goal")}};
 };
-
-PathOptions testOptions() {
-  PathOptions o;
-  o.slicesPerPhase = 10;
-  return o;
-}
-
-double equalityViolation(const PathProblem& pp, const Eigen::VectorXd& x) {
-  optim::Evaluation e;
-  pp.problem().evaluate(x, e);
-  return e.equality.value.cwiseAbs().sum();
-}
 
 /// Turns ball2 by `angle` about the vertical in every slice where it slides (its planar
 /// joint's yaw), i.e. a spin it picked up at the hit.

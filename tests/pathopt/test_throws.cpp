@@ -7,6 +7,7 @@
 #include "optim/solver.hpp"
 #include "pathopt/bound.hpp"
 #include "pathopt/path_problem.hpp"
+#include "test_programs.hpp"
 #include "test_scenes.hpp"
 
 namespace corvid::pathopt {
@@ -20,18 +21,6 @@ struct ThrowHitSlide {
   Skeleton skeleton{{grasp("gripper", "ball"), throwStep("gripper", "ball"),
                      hitSlide("ball", "ball2", "table"), land("ball2", "goal")}};
 };
-
-PathOptions testOptions() {
-  PathOptions o;
-  o.slicesPerPhase = 10;
-  return o;
-}
-
-double equalityViolation(const PathProblem& pp, const Eigen::VectorXd& x) {
-  optim::Evaluation e;
-  pp.problem().evaluate(x, e);
-  return e.equality.value.cwiseAbs().sum();
-}
 
 /// x with the position entries of `frame`'s joint at slice t moved by d.
 Eigen::VectorXd moved(const PathProblem& pp, Eigen::VectorXd x, const std::string& frame, int t,
