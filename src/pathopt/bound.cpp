@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -160,28 +161,50 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       const int k = a / variants;
       const bool endOn = variants == 2 && a % 2 == 0;
       if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
-      const ContactSeed seed = pp.contactSeed(k, options.contactSides, endOn);
+      // An end-on side solves its pushes with the narrower endOnPushCone (a subset of the
+      // bound's feasible set): a pusher coming over its object from behind otherwise slides
+      // on top of it, where the normal is vertical and the push pushes nothing.
+      PathOptions so = options;
+      if (endOn) so.pushNormalCone = std::min(options.pushNormalCone, options.endOnPushCone);
+      const bool narrower = so.pushNormalCone < options.pushNormalCone;
+      // The seed's geometry follows the cone (endOnContact).
+      const ContactSeed seed =
+          narrower ? PathProblem(scene, skeleton, level, so, coarse, coarseX).contactSeed(k, options.contactSides, endOn)
+                   : pp.contactSeed(k, options.contactSides, endOn);
       if (endOn && seed.guides.empty()) continue;
       if (seed.guides.empty()) break;
-      PathProblem guided(scene, skeleton, level, options, coarse, coarseX);
+      PathProblem guided(scene, skeleton, level, so, coarse, coarseX);
       guided.addGuides(seed, 1e4);
       Eigen::VectorXd xs = x0;
       for (auto [v, value] : seed.values) xs[v] = value;
-      PathOptions go = options;
+      PathOptions go = so;
       go.solver.maxIterations = std::min(
           go.solver.maxIterations, endOn ? options.endOnGuidedIterations : options.guidedIterations);
       const double left = timeLimit > 0 ? timeLimit - used() : 0;
       BoundResult rg = solveBuilt(guided, xs, go, left);
       total += rg.iterations;
       const Eigen::VectorXd xg = static_cast<const CoarseSolution*>(rg.internal.get())->x;
-      BoundResult ra = solveBuilt(pp, xg, options, timeLimit > 0 ? timeLimit - used() : 0);
+      std::unique_ptr<PathProblem> own;
+      if (narrower) own = std::make_unique<PathProblem>(scene, skeleton, level, so, coarse, coarseX);
+      const PathProblem& freeProblem = narrower ? *own : pp;
+      BoundResult ra = solveBuilt(freeProblem, xg, so, timeLimit > 0 ? timeLimit - used() : 0);
       total += ra.iterations;
-      // The guided program has the bound's constraints: a point feasible there is feasible
-      // here. The free solve from it can still leave it (its first steps, with fresh
-      // multipliers, go far): then the guided point is the answer, costed without guides.
+      // The guided program has the constraints of the free one: a point feasible there is
+      // feasible here. The free solve from it can still leave it (its first steps, with
+      // fresh multipliers, go far): then the guided point is the answer, costed without
+      // guides. A point of the narrower program is costed in the bound's own.
       if (!ra.feasible && rg.feasible) {
-        ra = resultAt(pp, xg, options);
+        ra = resultAt(freeProblem, xg, so);
         ra.message = "feasible at the guided point";
+      }
+      if (narrower) {
+        const std::string message = ra.message;
+        const int iterations = ra.iterations;
+        const BoundStatus status = ra.status;
+        ra = resultAt(pp, static_cast<const CoarseSolution*>(ra.internal.get())->x, options);
+        ra.message = message + " (push cone " + std::to_string(so.pushNormalCone) + ")";
+        ra.iterations = iterations;
+        if (!ra.feasible) ra.status = status;
       }
       if (ra.feasible || ra.equalityViolation + ra.inequalityViolation <
                              r.equalityViolation + r.inequalityViolation) {

@@ -139,6 +139,11 @@ struct PathOptions {
   /// contactSeed's `endOn`), then the side-on one. Off by default: it did not make the
   /// RSS'18 p2/p3 or push-to-pad pushes P2-feasible (docs/pathopt.md, "Pushes").
   bool pushEndOnSides = false;
+  /// pushNormalCone of the end-on sides' solves (guided and free; rad, in (0, pi/2]): their
+  /// point is then a push with the normal within this cone of -d, also feasible for the
+  /// bound's own cone when that is wider. pi/4 (measured on RSS'18 p2 and p3 in
+  /// docs/stick-puzzles.md): with pi/2 the stick coming over the ball slides on top of it.
+  double endOnPushCone = M_PI / 4;
   /// Iteration cap of the guided first solve of an end-on side (push-to-pad's needs about
   /// 400 to reach a feasible guided point).
   int endOnGuidedIterations = 400;

@@ -586,6 +586,28 @@ std::vector<int> PathProblem::robotVariables() const {
 
 int PathProblem::pushAngleVariable(int j) const { return impl_->pushAngleVars.at(j); }
 
+EndOnContact endOnContact(double along, double up, double objectRadius,
+                          const geometry::Shape& pusher, int axis, double cone) {
+  const double deg = M_PI / 180.0;
+  EndOnContact c;
+  // Measured on RSS'18 p3 (docs/stick-puzzles.md): 15 degrees inside the cone gave the P2
+  // point from which P3 came nearest to feasible; 5 degrees of tilt keep the face clear.
+  c.normalAngle = std::clamp(std::min(cone, M_PI / 2) - 15.0 * deg, 0.0, 50.0 * deg);
+  c.tilt = M_PI / 2 - c.normalAngle + 5.0 * deg;
+  const Eigen::Vector3d core = pusher.coreHalfExtents();
+  double thick = 0;
+  for (int i = 0; i < 3; ++i)
+    if (i != axis) thick = std::max(thick, core[i]);
+  const Eigen::Vector2d corner(-(along - objectRadius), up - objectRadius);
+  const Eigen::Vector2d normal(-std::cos(c.normalAngle), std::sin(c.normalAngle));
+  c.axis = Eigen::Vector2d(std::cos(c.tilt), std::sin(c.tilt));
+  const Eigen::Vector2d lift(-c.axis.y(), c.axis.x());
+  // 2 mm off the surface: a guide target, not a contact.
+  const Eigen::Vector2d edge = corner + (objectRadius + pusher.radius + 0.002) * normal;
+  c.end = edge + thick * lift - pusher.radius * c.axis;
+  return c;
+}
+
 ContactSeed PathProblem::contactSeed(int k, int n, bool endOn) const {
   const Impl& I = *impl_;
   ContactSeed seed;
@@ -677,11 +699,22 @@ double PathProblem::Impl::pushEndOn(int pusher, int object, int j, const Eigen::
   Eigen::Vector3d local = Eigen::Vector3d::Zero();
   local[axis] = half;
   if ((s0.position(pusher, local) - p).norm() > (s0.position(pusher, -local) - p).norm()) local = -local;
-  const Eigen::Vector3d end = -(along + 0.01) * d;
   const Eigen::Vector3d u = toRobot.normalized();
-  // The object lies between the end and the robot when d points towards the robot.
-  const double tilt = u.dot(d) > 0 ? 40.0 * M_PI / 180.0 : 0.0;
-  const Eigen::Vector3d centre = end + half * (std::cos(tilt) * u + Eigen::Vector3d(0, 0, std::sin(tilt)));
+  // The object lies between the end and the robot when d points towards the robot: the
+  // pusher then comes over it from behind, tilted, its end's lower edge on the object's
+  // back-top edge (endOnContact), the contact normal inside the push cone.
+  const bool over = u.dot(d) > 0;
+  Eigen::Vector3d end = -(along + 0.01) * d;
+  Eigen::Vector3d axisDir = u;
+  if (over) {
+    const Eigen::Vector3d zl = s0.rotation(object).transpose() * Eigen::Vector3d::UnitZ();
+    const double up = 0.5 * scene->frame(object).shape.size.cwiseProduct(zl.cwiseAbs()).sum();
+    const EndOnContact c = endOnContact(along, up, scene->frame(object).shape.radius, sh, axis,
+                                        options.pushNormalCone);
+    end = c.end.x() * d + Eigen::Vector3d(0, 0, c.end.y());
+    axisDir = c.axis.x() * d + Eigen::Vector3d(0, 0, c.axis.y());
+  }
+  const Eigen::Vector3d centre = end + half * axisDir;
   const int s = layout.switchSlice[j];
   int last = -1;
   for (int t = 0; t < layout.numSlices; ++t)
@@ -689,12 +722,26 @@ double PathProblem::Impl::pushEndOn(int pusher, int object, int j, const Eigen::
   for (int t : {s - 1, s}) {
     if (t < 0) continue;
     seed.guides.push_back({pusher, t, p + end, local, -1});
-    if (tilt > 0) seed.guides.push_back({pusher, t, p + centre, Eigen::Vector3d::Zero(), -1});
+    if (over) seed.guides.push_back({pusher, t, p + centre, Eigen::Vector3d::Zero(), -1});
   }
   if (last > s) {
     seed.guides.push_back({pusher, last, end, local, object});
-    if (tilt > 0) seed.guides.push_back({pusher, last, centre, Eigen::Vector3d::Zero(), object});
+    if (over) seed.guides.push_back({pusher, last, centre, Eigen::Vector3d::Zero(), object});
   }
+  // Coming over the object, the gripper must hold the pusher near its other end to reach
+  // that high and far: where an earlier step grasps the pusher (inside), the gripper is
+  // pulled to that end of the pusher, 5 cm in, in its loaded pose (it rests until then).
+  if (over)
+    for (int k = 0; k < j; ++k) {
+      const int sk = layout.switchSlice[k];
+      if (sk < 0) continue;
+      for (const auto& c : model.constraints[k])
+        if (c.predicate == Predicate::kInside && c.frames[1] == pusher)
+          for (int t : {sk - 1, sk})
+            if (t >= 0)
+              seed.guides.push_back({c.frames[0], t, s0.position(pusher, -local * (half - 0.05) / half),
+                                     Eigen::Vector3d::Zero(), -1});
+    }
   return phi;
 }
 

@@ -34,6 +34,24 @@ struct ContactSeed {
   std::vector<std::pair<int, double>> values;  ///< (variable, start value)
 };
 
+/// Where a long pusher that comes over an object from behind meets it with its end
+/// (PathProblem::contactSeed's end-on sides of a push towards the robot). In the vertical
+/// plane through the push direction d, coordinates (along d, up) in metres from the object's
+/// centre: the lower edge of the pusher's end core touches the object's back-top rounded edge
+/// where the contact normal rises `normalAngle` above -d, and the pusher's axis rises `tilt`
+/// above d, just enough (5 degrees more) for its lower face to clear that edge. The normal
+/// lies 15 degrees inside `cone` (PathOptions::pushNormalCone) and at most 50 degrees up.
+struct EndOnContact {
+  double normalAngle = 0;  ///< rad above the horizontal
+  double tilt = 0;         ///< rad above the horizontal
+  Eigen::Vector2d end = Eigen::Vector2d::Zero();   ///< centre of the pusher's outer end face
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();  ///< unit, from that end to the pusher's centre
+};
+/// `along` and `up`: the object's half extents along d and along the vertical (outer, m);
+/// `objectRadius` its rounding; `pusher` the pusher's shape and `axis` its long axis (0-2).
+EndOnContact endOnContact(double along, double up, double objectRadius,
+                          const geometry::Shape& pusher, int axis, double cone);
+
 class PathProblem {
  public:
   /// Builds the program. For kPath, `coarse` and `coarseX` (a P2 problem of the same
@@ -81,9 +99,11 @@ class PathProblem {
   ///
   /// `endOn`: a long pusher (half length over 15 cm, a stick) meets its object with one end
   /// instead: that end 1 cm behind the object, the pusher lying along the horizontal
-  /// direction to the robot, tilted 40 degrees up over the object when the object lies
-  /// between that end and the robot, at the push's start and (relative to the object) at
-  /// its end. Empty when no push has a long pusher.
+  /// direction to the robot; when the object lies between that end and the robot, the
+  /// pusher comes over it, its end on the object's back-top edge (endOnContact), at the
+  /// push's start and (relative to the object) at its end, and the gripper that grasped the
+  /// pusher earlier is pulled to its other end (5 cm in) at that grasp. Empty when no push
+  /// has a long pusher.
   ContactSeed contactSeed(int k, int n, bool endOn = false) const;
   /// Adds the guides of `seed` as costs of weight `weight` (m^-2): for a guided first solve
   /// only; the variables and the other terms stay as they are.
