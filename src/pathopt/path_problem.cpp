@@ -694,7 +694,12 @@ double PathProblem::Impl::pushEndOn(int pusher, int object, int j, const Eigen::
   const double phi = std::atan2(ref.y(), ref.x()) + offset;
   const Eigen::Vector3d d(std::cos(phi), std::sin(phi), 0);
   const Eigen::Vector3d dl = s0.rotation(object).transpose() * d;
-  const double along = 0.5 * scene->frame(object).shape.size.cwiseProduct(dl.cwiseAbs()).sum();
+  // The half extent of the object's outer box along d (for a rounded box at an oblique d
+  // that is more than its support distance: the guide stays a few mm further off; measured
+  // on RSS'18 p3, the exact support distance gave a P2 from which P3 ended at 0.17 instead
+  // of 1.5e-3).
+  const geometry::Shape& os = scene->frame(object).shape;
+  const double along = 0.5 * os.size.cwiseProduct(dl.cwiseAbs()).sum();
   // The end that lies nearer the object in the loaded scene meets it.
   Eigen::Vector3d local = Eigen::Vector3d::Zero();
   local[axis] = half;
@@ -708,8 +713,8 @@ double PathProblem::Impl::pushEndOn(int pusher, int object, int j, const Eigen::
   Eigen::Vector3d axisDir = u;
   if (over) {
     const Eigen::Vector3d zl = s0.rotation(object).transpose() * Eigen::Vector3d::UnitZ();
-    const double up = 0.5 * scene->frame(object).shape.size.cwiseProduct(zl.cwiseAbs()).sum();
-    const EndOnContact c = endOnContact(along, up, scene->frame(object).shape.radius, sh, axis,
+    const double up = 0.5 * os.size.cwiseProduct(zl.cwiseAbs()).sum();
+    const EndOnContact c = endOnContact(along, up, os.radius, sh, axis,
                                         options.pushNormalCone);
     end = c.end.x() * d + Eigen::Vector3d(0, 0, c.end.y());
     axisDir = c.axis.x() * d + Eigen::Vector3d(0, 0, c.axis.y());

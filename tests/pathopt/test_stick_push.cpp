@@ -9,6 +9,7 @@
 #include "collision/signed_distance.hpp"
 #include "pathopt/path_options.hpp"
 #include "pathopt/path_problem.hpp"
+#include "test_scenes.hpp"
 
 namespace corvid::pathopt {
 namespace {
@@ -71,6 +72,76 @@ TEST(EndOnContact, TheOldFortyDegreeTiltAtTheBallsHeightPassedThroughIt) {
   old.axis = Eigen::Vector2d(std::cos(old.tilt), std::sin(old.tilt));
   EXPECT_LT(place(old, ball, stick).r.distance, -0.005);
   EXPECT_GT(place(endOnContact(0.03, 0.03, 0.02, stick, 0, M_PI / 2), ball, stick).r.distance, 0.0);
+}
+
+// contactSeed's end-on side towards the robot on the 5-joint test arm: a 0.6 m stick on the
+// table, ball2 beyond it; the stick's nearer end goes over ball2 from behind as endOnContact
+// says, its centre up along the tilt, and the gripper is pulled to the stick's other end at
+// the grasp.
+TEST(EndOnContact, EndOnSeedPutsTheStickOverTheBallAndTheGripperAtItsFarEnd) {
+  using namespace testing;
+  Scene scene = armScene(with({&SceneSpec::secondBall}));
+  const geometry::Shape stickShape = Shape::ssBox(Eigen::Vector3d(0.6, 0.025, 0.04), 0.01);
+  addFixed(scene, "stick", -1, Pose::translation(0.45, -0.45, 0.42), stickShape,
+           geometry::kRoleObject | geometry::kRolePusher, 0.2);
+  Skeleton sk;
+  // A last step after the push, so that the push has a keyframe at its end.
+  sk.steps = {grasp("gripper", "stick"), push("stick", "ball2", "table"), land("ball2", "table")};
+  PathOptions o;
+  o.pushNormalCone = M_PI / 4;
+  PathProblem pp(scene, sk, BoundLevel::kSequence, o);
+  const ContactSeed seed = pp.contactSeed(0, 8, true);
+  const int stick = scene.find("stick"), gripper = scene.find("gripper"), ball = scene.find("ball2");
+  const Eigen::Vector3d p(0.75, -0.25, 0.43);
+  Eigen::Vector3d d(-0.75, 0.25, 0);  // from ball2 towards the pedestal at the origin
+  d.normalize();
+  ASSERT_FALSE(seed.guides.empty());
+  // The seed takes the half extent of ball2's outer box along d; ball2 is a sphere (radius
+  // 0.03), so at this oblique d the stick ends up (along - 0.03) further off.
+  const double along = 0.03 * (std::abs(d.x()) + std::abs(d.y()));
+  const EndOnContact c = endOnContact(along, 0.03, 0.03,
+                                      stickShape, 0, o.pushNormalCone);
+  const Eigen::Vector3d end = p + c.end.x() * d + Eigen::Vector3d(0, 0, c.end.y());
+  const Eigen::Vector3d centre = end + 0.3 * (c.axis.x() * d + Eigen::Vector3d(0, 0, c.axis.y()));
+  const int s0 = pp.switchSlices()[0], s1 = pp.switchSlices()[1];
+  int grasps = 0, ends = 0, centres = 0, relative = 0;
+  for (const auto& g : seed.guides) {
+    if (g.frame == gripper) {
+      ++grasps;
+      EXPECT_TRUE(g.slice == s0 - 1 || g.slice == s0);
+      EXPECT_NEAR((g.target - Eigen::Vector3d(0.2, -0.45, 0.42)).norm(), 0.0, 1e-9);
+    } else if (g.frame == stick && g.relativeTo < 0) {
+      EXPECT_TRUE(g.slice == s1 - 1 || g.slice == s1);
+      if (g.local.norm() > 0) {
+        ++ends;
+        EXPECT_NEAR((g.local - Eigen::Vector3d(0.3, 0, 0)).norm(), 0.0, 1e-12);
+        EXPECT_NEAR((g.target - end).norm(), 0.0, 1e-9);
+      } else {
+        ++centres;
+        EXPECT_NEAR((g.target - centre).norm(), 0.0, 1e-9);
+      }
+    } else if (g.frame == stick) {
+      EXPECT_EQ(g.relativeTo, ball);
+      ++relative;
+    }
+  }
+  EXPECT_EQ(grasps, 2);
+  EXPECT_EQ(ends, 2);
+  EXPECT_EQ(centres, 2);
+  EXPECT_EQ(relative, 2);
+  // Placed there, the stick is 2 mm off the ball, touching it from behind and above.
+  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(),
+                                                                  (end - centre).normalized());
+  const collision::DistanceResult r = collision::shapeDistance(
+      scene.frame(ball).shape, Pose::translation(p.x(), p.y(), p.z()), stickShape, Pose(centre, q));
+  // (The seed leaves the stick's roll free: rolled this way its core's corner comes 0.3 mm
+  // nearer than its face would.)
+  EXPECT_NEAR(r.distance, 0.002 + (along - 0.03) * std::cos(c.normalAngle), 5e-4);
+  const Eigen::Vector3d n = (r.pointB - r.pointA).normalized();
+  EXPECT_LT(std::acos(-n.dot(d) / std::hypot(n.dot(d), n.z()) ), o.pushNormalCone);
+  EXPECT_GT(n.z(), 0.0);
+  // Pushing away from the robot (side 4 of 8) the stick lies flat behind the ball: no grasp guide.
+  for (const auto& g : pp.contactSeed(4, 8, true).guides) EXPECT_NE(g.frame, gripper);
 }
 
 TEST(EndOnContact, PushConeOfTheEndOnSidesIsValidated) {
