@@ -136,9 +136,11 @@ struct PathOptions {
   int contactSides = 8;
   /// Contact sides of a push by a long pusher (half length over 15 cm, a stick): per side,
   /// first a guided solve with the pusher meeting the object end-on (PathProblem::
-  /// contactSeed's `endOn`), then the side-on one. Off by default: it did not make the
-  /// RSS'18 p2/p3 or push-to-pad pushes P2-feasible (docs/pathopt.md, "Pushes").
-  bool pushEndOnSides = false;
+  /// contactSeed's `endOn`), then the side-on one. On: with the over-the-top seed and
+  /// endOnPushCone, RSS'18 p3's push is P2-feasible with a real push (side 2) and, at 30
+  /// slices per phase, P3-feasible and verified (docs/stick-puzzles.md); a push by a short
+  /// pusher skips these sides.
+  bool pushEndOnSides = true;
   /// pushNormalCone of the end-on sides' solves (guided and free; rad, in (0, pi/2]): their
   /// point is then a push with the normal within this cone of -d, also feasible for the
   /// bound's own cone when that is wider. pi/4 (measured on RSS'18 p2 and p3 in
