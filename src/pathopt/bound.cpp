@@ -167,12 +167,11 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       PathOptions so = options;
       if (endOn) so.pushNormalCone = std::min(options.pushNormalCone, options.endOnPushCone);
       const bool narrower = so.pushNormalCone < options.pushNormalCone;
-      // The seed's geometry follows the cone (endOnContact).
-      const ContactSeed seed =
-          narrower ? PathProblem(scene, skeleton, level, so, coarse, coarseX).contactSeed(k, options.contactSides, endOn)
-                   : pp.contactSeed(k, options.contactSides, endOn);
+      ContactSeed seed = pp.contactSeed(k, options.contactSides, endOn);
       if (endOn && seed.guides.empty()) continue;
       if (seed.guides.empty()) break;
+      // The end-on seed's geometry follows the cone (endOnContact).
+      if (narrower) seed = PathProblem(scene, skeleton, level, so, coarse, coarseX).contactSeed(k, options.contactSides, endOn);
       PathProblem guided(scene, skeleton, level, so, coarse, coarseX);
       guided.addGuides(seed, 1e4);
       Eigen::VectorXd xs = x0;
