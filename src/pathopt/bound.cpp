@@ -353,6 +353,8 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
         other.curvatureFallback = false;
         BoundResult r2 = path(other, nullptr);
         r2.iterations += r.iterations;
+        r2.message += " (P2 and P3 again with numericCurvature " +
+                      std::string(other.numericCurvature ? "on" : "off") + ")";
         if (r2.feasible || r2.equalityViolation + r2.inequalityViolation <
                                r.equalityViolation + r.inequalityViolation)
           r = r2;
