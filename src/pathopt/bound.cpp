@@ -237,8 +237,9 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
     }
   }
   const double left = timeLimit > 0 ? timeLimit - used() : 0;
-  if (r.feasible || !options.curvatureFallback || (timeLimit > 0 && left < 0.05 * timeLimit))
-    return r;
+  const bool fallback = level == BoundLevel::kPath ? options.pathCurvatureFallback
+                                                   : options.curvatureFallback;
+  if (r.feasible || !fallback || (timeLimit > 0 && left < 0.05 * timeLimit)) return r;
   PathOptions other = options;
   other.numericCurvature = !options.numericCurvature;
   PathProblem retry(scene, skeleton, level, other, coarse, coarseX);
@@ -346,7 +347,7 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
       r = path(options, initialisation);
       // Both Hessians failed from this P2 point: a P2 solved with the other Hessian lands
       // elsewhere and may lead P3 to a feasible path.
-      if (!r.feasible && options.curvatureFallback &&
+      if (!r.feasible && options.curvatureFallback && options.pathCurvatureFallback &&
           (options.timeLimit <= 0 || elapsed() < 0.5 * options.timeLimit)) {
         PathOptions other = options;
         other.numericCurvature = !options.numericCurvature;
