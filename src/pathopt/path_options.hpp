@@ -159,9 +159,8 @@ struct PathOptions {
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.
   bool curvatureFallback = true;
   /// The same for P3 (the P3 solve again with the other Hessian, then P2 and P3 both again
-  /// with it). Off: in two runs over RSS'18 p1, p3, p4 and p5 (and p2, p6 and the two
-  /// corvid puzzles once) none of 42 feasible P3s came from it, and it about doubled the
-  /// cost of every failing P3 (docs/pathopt.md).
+  /// with it). Off: no feasible P3 of two puzzle benchmark runs came from it, and it cost
+  /// every failing P3 a third to a half more (docs/pathopt.md).
   bool pathCurvatureFallback = false;
   /// P3 initialisation of a push: the pushed object moves along its line starting and
   /// ending at rest (smoothstep in time), and the robot joints keep the pusher's pose
