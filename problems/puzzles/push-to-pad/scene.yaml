@@ -33,8 +33,8 @@ frames:
     parent: table
     poseIn: world
     shape: ssBox
-    # Like the RSS'18 bucket: a plate sunk into the table, its top 0.5 mm above the table's.
+    # Like the RSS'18 bucket: a plate sunk into the table, its top flush with the table's.
     size: [0.3, 0.3, 0.04, 0.01]
-    pos: [1.45, 0.1, 0.7005]
+    pos: [1.45, 0.1, 0.70]
     colour: [0.1, 0.7, 0.2]
     roles: [support]

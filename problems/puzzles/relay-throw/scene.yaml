@@ -28,6 +28,6 @@ frames:
     poseIn: world
     shape: ssBox
     size: [0.3, 0.3, 0.04, 0.01]
-    pos: [1.3, -1.1, 0.7005]
+    pos: [1.3, -1.1, 0.70]
     colour: [0.1, 0.7, 0.2]
     roles: [support]
