@@ -71,6 +71,8 @@ int run(int argc, char** argv) {
 #endif
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
+  bool longCycleDamping = false;
+  std::string curvature = "differences";
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
                  "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
@@ -121,6 +123,13 @@ int run(int argc, char** argv) {
   args.flag("ompl-init", &omplInit,
             "start P3 from robot motions made collision-free with OMPL RRTConnect "
             "between the P2 keyframes (docs/pathopt.md)");
+  args.option("curvature", &curvature,
+              "constraint curvature in the bounds' Hessian: finite differences of J^T lambda "
+              "everywhere, or exact second derivatives where the feature has them "
+              "(docs/pathopt.md)",
+              {"differences", "exact"});
+  args.flag("long-cycle-damping", &longCycleDamping,
+            "damp cycles longer than two steps too (optim::SolverOptions::longCycleDamping)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
   args.flag("quiet", &quiet, "no progress on stderr");
   if (!args.parse(argc, argv)) return 0;
@@ -179,6 +188,8 @@ int run(int argc, char** argv) {
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;
   po.omplInit = omplInit;
+  po.analyticCurvature = curvature == "exact";
+  po.solver.longCycleDamping = longCycleDamping;
   po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
