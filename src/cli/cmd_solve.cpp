@@ -71,7 +71,7 @@ int run(int argc, char** argv) {
 #endif
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
-  bool longCycleDamping = false;
+  bool longCycleDamping = false, smoothPath = false;
   std::string curvature = "differences";
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
@@ -130,6 +130,10 @@ int run(int argc, char** argv) {
               {"differences", "exact"});
   args.flag("long-cycle-damping", &longCycleDamping,
             "damp cycles longer than two steps too (optim::SolverOptions::longCycleDamping)");
+  args.flag("smooth-path", &smoothPath,
+            "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
+            "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
+            "docs/pathopt.md)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
   args.flag("quiet", &quiet, "no progress on stderr");
   if (!args.parse(argc, argv)) return 0;
@@ -190,6 +194,11 @@ int run(int argc, char** argv) {
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = longCycleDamping;
+  if (smoothPath) {
+    po.collisionVertexRows = true;
+    po.pathToRest = true;
+    po.pathBoundPush = 1e-4;
+  }
   po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);

@@ -42,7 +42,7 @@ Skeleton graspPlace() {
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped, kSmooth };
+enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped, kSmooth, kSmoothExact };
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
@@ -53,7 +53,11 @@ PathOptions options(Variant v, int slices) {
   if (v == Variant::kAnalyticLong || v == Variant::kLong) o.solver.longCycleDamping = true;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
-  if (v == Variant::kSmooth) {
+  if (v == Variant::kSmoothExact) {
+    o.analyticCurvature = true;
+    o.solver.longCycleDamping = true;
+  }
+  if (v == Variant::kSmooth || v == Variant::kSmoothExact) {
     o.collisionVertexRows = true;
     o.pathToRest = true;
     o.pathBoundPush = 1e-4;
@@ -157,6 +161,10 @@ BENCHMARK(BM_P2_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_AnalyticLong)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Long)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Long)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+void BM_P3_GraspPlace_SmoothExact(benchmark::State& s) {
+  run(s, BoundLevel::kPath, Variant::kSmoothExact, static_cast<int>(s.range(0)));
+}
+BENCHMARK(BM_P3_GraspPlace_SmoothExact)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Smooth)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
