@@ -64,6 +64,7 @@ int run(int argc, char** argv) {
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
   int coarsePath = pathopt::PathOptions().coarsePathSlices;
+  double throwSwing = pathopt::PathOptions().throwSwingWeight;
 #ifdef CORVID_LGP_HAVE_PATHOPT
   int poseRestarts = pathopt::PathOptions{}.restarts;
 #else
@@ -93,6 +94,10 @@ int run(int argc, char** argv) {
               "P3 first solved with this many slices per phase, the full path started from it "
               "when feasible (0 = off; docs/pathopt.md)",
               0, 1000);
+  args.option("throw-swing", &throwSwing,
+              "P2 weight of the throw-swing cost: a throw's release keyframe half its velocity "
+              "times the phase ahead of the phase's start (0 = off; docs/pathopt.md)",
+              0, 1e9);
   args.option("p1-time-limit", &levelLimit[0], "CPU seconds per P1 solve (of its thread)", 0.01, 1e5);
   args.option("p2-time-limit", &levelLimit[1], "CPU seconds per P2 solve (of its thread)", 0.01, 1e5);
   args.option("p3-time-limit", &levelLimit[2], "CPU seconds per P3 solve (of its thread; it starts from its node's P2)", 0.01,
@@ -188,6 +193,7 @@ int run(int argc, char** argv) {
   pathopt::PathOptions po;
   po.slicesPerPhase = stepsPerPhase;
   po.coarsePathSlices = coarsePath;
+  po.throwSwingWeight = throwSwing;
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;

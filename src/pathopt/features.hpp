@@ -158,6 +158,26 @@ class WorldAcceleration : public PathTerm {
   Eigen::Vector3d target_;
 };
 
+/// P2 cost of a throw's swing (3 rows, sqrt(weight) m): the hand starts the phase before
+/// the release at rest (a P2 keyframe) and reaches the flight's first velocity at the release
+/// with constant acceleration, so the thrown frame covers half the release velocity times the
+/// phase's duration: p(release) - p(start) - (T_h / 2) v0, with v0 = (p(next) - p(release)) /
+/// T_f + g T_f / 2 from the ballistic arc to the flight's next keyframe (T_h, T_f the slices'
+/// time gaps). Linear in the three positions of `frame`.
+class ThrowSwing : public PathTerm {
+ public:
+  ThrowSwing(PathContext& ctx, int start, int release, int next, int frame, double gravity,
+             double weight);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+  double c_[3];  ///< coefficients of p(start), p(release), p(next)
+  Eigen::Vector3d offset_;
+  double scale_;
+};
+
 /// Velocity change of `frame` across slice t in the plane of `support` (2 rows, m/s):
 /// frictionless constant-velocity sliding. On the full path (P3) the velocities are
 /// backward differences with step dt, (p(t) - 2 p(t-1) + p(t-2)) / dt; on keyframes (P2)

@@ -1,4 +1,5 @@
 // World-pose features: holds across switches, flight, sliding.
+#include <cmath>
 #include <stdexcept>
 
 #include "pathopt/features.hpp"
@@ -159,6 +160,35 @@ void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vec
     Eigen::MatrixXd Ja;
     s2.jacobianVector(support_, Eigen::Vector3d::Unit(i), Ja);
     addBlock(J, i, 2, dv.transpose() * Ja);
+  }
+}
+
+ThrowSwing::ThrowSwing(PathContext& ctx, int start, int release, int next, int frame,
+                       double gravity, double weight)
+    : PathTerm(at(ctx, release, frame, "throwSwing"), "control", ctx, {start, release, next}, 3),
+      frame_(frame), scale_(std::sqrt(weight)) {
+  const double Th = ctx.time(release) - ctx.time(start), Tf = ctx.time(next) - ctx.time(release);
+  if (!(Th > 0 && Tf > 0))
+    throw std::logic_error("ThrowSwing: slices " + std::to_string(start) + ", " +
+                           std::to_string(release) + ", " + std::to_string(next) +
+                           " are not in time order");
+  const double k = Th / (2.0 * Tf);
+  c_[0] = -1.0;
+  c_[1] = 1.0 + k;
+  c_[2] = -k;
+  offset_ = Eigen::Vector3d(0, 0, -0.25 * Th * Tf * gravity);
+  for (int j = 0; j < 3; ++j) declareFrame(j, frame);
+}
+
+void ThrowSwing::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                         Eigen::Ref<Eigen::MatrixXd> J) const {
+  v = scale_ * offset_;
+  for (int k = 0; k < 3; ++k) {
+    const auto& s = st(k, x);
+    v += scale_ * c_[k] * s.position(frame_);
+    Eigen::MatrixXd Jp;
+    s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp);
+    addBlock(J, 0, k, scale_ * c_[k] * Jp);
   }
 }
 

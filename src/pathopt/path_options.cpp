@@ -18,7 +18,8 @@ std::string PathOptions::validate() const {
   if (!(pushNormalCone >= 0 && pushNormalCone <= M_PI / 2))
     out << "pushNormalCone must be in [0, pi/2] (is " << pushNormalCone << "). ";
   if (!(accelerationWeight >= 0) || !(homingWeight >= 0) ||
-      !(regularisationWeight >= 0)) out << "cost weights must be >= 0. ";
+      !(regularisationWeight >= 0) || !(throwSwingWeight >= 0))
+    out << "cost weights must be >= 0. ";
   if (!(collisionCandidateDistance >= collisionMargin))
     out << "collisionCandidateDistance must be at least collisionMargin. ";
   if (!(collisionVertexSlack >= 0)) out << "collisionVertexSlack must be >= 0. ";

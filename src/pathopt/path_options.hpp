@@ -175,6 +175,12 @@ struct PathOptions {
   /// starts with (a cubic in time; damped least squares per slice), instead of releasing it
   /// from the still hand of the P2 keyframes.
   bool throwWindUp = true;
+  /// P2: weight of the throw-swing cost (internal::ThrowSwing; 0 = off): the keyframe that
+  /// releases a thrown object lies half the release velocity times the phase's duration
+  /// beyond the keyframe that starts the phase, as for a swing from rest with constant
+  /// acceleration. Without it P2 releases a throw from where the hand picked the object up
+  /// (on the table) at the full flight velocity, which P3 then cannot reach.
+  double throwSwingWeight = 0;
   /// P3: after a feasible solve, collision pairs are chosen again near the solution (they
   /// were chosen near the initial guess); where one of the new pairs is violated, P3 is
   /// solved again from the solution, at most this many times.

@@ -117,6 +117,13 @@ struct PathProblem::Impl {
   /// P3 initialisation: before every throw, the robot joints that swing the thrown object
   /// from rest to its release point at the velocity its flight starts with.
   void windUpThrows(Eigen::VectorXd& x) const;
+  /// A throw: `release` is the first slice after the switch that frees `frame` from a
+  /// robot-moved parent, `start` the first slice of the phase that ends there.
+  struct ThrowRelease {
+    int release, start, frame;
+  };
+  std::vector<ThrowRelease> throwReleases() const;
+  void addThrowSwings();
 };
 
 void PathProblem::Impl::addVariables() {
@@ -581,6 +588,7 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
     regularise(lambdas);
   }
   addModeTerms();
+  addThrowSwings();
   addEffectTerms();
   addCollisionTerms();
 }
@@ -1032,13 +1040,8 @@ void PathProblem::Impl::keepPushContacts(const Impl& C, const Eigen::VectorXd& c
   }
 }
 
-void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
-  // P2 holds the robot at rest at its keyframes, so the interpolated start releases a thrown
-  // object from a still hand at the velocity of its flight: the switch rule's
-  // zero-acceleration row at the release is then off by that velocity over one slice, and P3
-  // has to invent the whole swing. Here the held object follows the cubic from rest at the
-  // start of the holding phase to its release point with the flight's first velocity (a
-  // back-swing of about 0.15 T v), and the robot joints follow it slice by slice.
+std::vector<PathProblem::Impl::ThrowRelease> PathProblem::Impl::throwReleases() const {
+  std::vector<ThrowRelease> out;
   const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
   for (int j = 0; j < model.numSteps; ++j) {
     const int s = layout.switchSlice[j];
@@ -1053,39 +1056,66 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
       bool moved = false;  // held by something the robot moves
       for (int d : heldCfg.dofsOf(before.parent)) moved = moved || robot.count(d) > 0;
       if (!moved || layout.epoch[s + 1] != layout.epoch[s]) continue;
-      auto positionAt = [&](int t) {
-        geometry::SceneState st(ctx->config(t));
-        st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
-        return st.pose(f).pos;
-      };
-      const Eigen::Vector3d start = positionAt(first);
-      const double t0 = layout.time[first], T = layout.time[s] - t0;
-      const Eigen::Vector3d release = positionAt(s);
-      const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
-      SliceChain chain(model.robotQ);
-      for (int t = first; t < s; ++t) {
-        if (layout.epoch[t] != layout.epoch[s - 1]) continue;
-        const auto& cfg = ctx->config(t);
-        const int n = ctx->numQ(t);
-        const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
-        Eigen::VectorXd q = chain.start(line);
-        const double a = (layout.time[t] - t0) / T;
-        const double h01 = a * a * (3 - 2 * a), h11 = a * a * (a - 1);
-        geometry::SceneState st(cfg);
-        st.setQ(line);
-        geometry::Pose target = st.pose(f);
-        target.pos = (1 - h01) * start + h01 * release + h11 * T * v;
-        // Only a downward release may swing from above: a hand rising to the release would
-        // come from below it (through the table, for an object picked up from it). Raising
-        // the release point instead (to where the swing stays above the pick-up height, the
-        // flight re-drawn from there) lost more P3s than it won (docs/pathopt.md).
-        if (v.z() > 0) target.pos.z() = (1 - h01) * start.z() + h01 * release.z();
-        const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
-        st.setQ(q);
-        reachPose(st, f, target, model.robotQ, lo, hi, q);
-        x.segment(layout.varOffset[t], n) = q;
-        chain.solved(line, q);
-      }
+      out.push_back({s, first, f});
+    }
+  }
+  return out;
+}
+
+void PathProblem::Impl::addThrowSwings() {
+  if (layout.level != BoundLevel::kSequence || !(options.throwSwingWeight > 0)) return;
+  for (const ThrowRelease& r : throwReleases()) {
+    // The phase's start must hold the object already (a grasp that is its own step).
+    if (!jointIn(r.start, r.frame, mode(r.release - 1, r.frame).generation)) continue;
+    add(std::make_shared<internal::ThrowSwing>(*ctx, r.start, r.release, r.release + 1, r.frame,
+                                               options.gravity, options.throwSwingWeight),
+        TermKind::kCost);
+  }
+}
+
+void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
+  // P2 holds the robot at rest at its keyframes, so the interpolated start releases a thrown
+  // object from a still hand at the velocity of its flight: the switch rule's
+  // zero-acceleration row at the release is then off by that velocity over one slice, and P3
+  // has to invent the whole swing. Here the held object follows the cubic from rest at the
+  // start of the holding phase to its release point with the flight's first velocity (a
+  // back-swing of about 0.15 T v when P2 released it where the phase started, a constant
+  // acceleration when P2's throw swing put it v T / 2 ahead), and the robot joints follow it
+  // slice by slice.
+  for (const ThrowRelease& r : throwReleases()) {
+    const int s = r.release, first = r.start, f = r.frame;
+    auto positionAt = [&](int t) {
+      geometry::SceneState st(ctx->config(t));
+      st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
+      return st.pose(f).pos;
+    };
+    const Eigen::Vector3d start = positionAt(first);
+    const double t0 = layout.time[first], T = layout.time[s] - t0;
+    const Eigen::Vector3d release = positionAt(s);
+    const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
+    SliceChain chain(model.robotQ);
+    for (int t = first; t < s; ++t) {
+      if (layout.epoch[t] != layout.epoch[s - 1]) continue;
+      const auto& cfg = ctx->config(t);
+      const int n = ctx->numQ(t);
+      const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
+      Eigen::VectorXd q = chain.start(line);
+      const double a = (layout.time[t] - t0) / T;
+      const double h01 = a * a * (3 - 2 * a), h11 = a * a * (a - 1);
+      geometry::SceneState st(cfg);
+      st.setQ(line);
+      geometry::Pose target = st.pose(f);
+      target.pos = (1 - h01) * start + h01 * release + h11 * T * v;
+      // Only a downward release may swing from above: a hand rising to the release would
+      // come from below it (through the table, for an object picked up from it). Raising
+      // the release point instead (to where the swing stays above the pick-up height, the
+      // flight re-drawn from there) lost more P3s than it won (docs/pathopt.md).
+      if (v.z() > 0) target.pos.z() = (1 - h01) * start.z() + h01 * release.z();
+      const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
+      st.setQ(q);
+      reachPose(st, f, target, model.robotQ, lo, hi, q);
+      x.segment(layout.varOffset[t], n) = q;
+      chain.solved(line, q);
     }
   }
 }

@@ -75,6 +75,7 @@ TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
   const Scene scene = armScene(c.spec);
   PathOptions o;
   o.slicesPerPhase = 4;
+  o.throwSwingWeight = 10.0;  // off by default: checked here on the throws' P2s
   for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
     PathProblem pp(scene, c.skeleton, level, o);
     const std::string where = std::string(c.name) + " P" + std::to_string(static_cast<int>(level));

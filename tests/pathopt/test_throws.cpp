@@ -223,5 +223,48 @@ TEST(PhysicsThrows, FullPathStartsFromACoarserPath) {
   EXPECT_NE(r.message.find("from a path of 4 slices per phase"), std::string::npos) << r.message;
 }
 
+// P2's throw swing: one cost term per throw, linear in the thrown object's keyframe
+// positions with the coefficients of a constant-acceleration swing from rest: moving the
+// flight's next keyframe by d changes it by -sqrt(w) T_h / (2 T_f) d.
+TEST(PhysicsThrows, SequenceBoundPricesTheSwingOfAThrow) {
+  ThrowHitSlide t;
+  PathOptions o = testOptions();
+  o.throwSwingWeight = 4.0;
+  const PathProblem pp(t.scene, t.skeleton, BoundLevel::kSequence, o);
+  const auto& terms = pp.problem().terms();
+  int found = -1;
+  for (size_t i = 0; i < terms.size(); ++i)
+    if (terms[i].term->name().rfind("throwSwing:ball@", 0) == 0) {
+      EXPECT_EQ(found, -1) << "a second swing term " << terms[i].term->name();
+      found = static_cast<int>(i);
+    }
+  ASSERT_GE(found, 0);
+  EXPECT_EQ(terms[found].kind, optim::TermKind::kCost);
+  // The throw is step 1: its switch's second slice is the release, the grasp's the start.
+  const int start = pp.switchSlices()[0], release = pp.switchSlices()[1];
+  EXPECT_EQ(terms[found].term->name(), "throwSwing:ball@" + std::to_string(release));
+  const double k = (pp.sliceTime(release) - pp.sliceTime(start)) /
+                   (2.0 * (pp.sliceTime(release + 1) - pp.sliceTime(release)));
+  const auto value = [&](const Eigen::VectorXd& x) {
+    const optim::Term& term = *terms[found].term;
+    Eigen::VectorXd v(term.dimension());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(term.dimension(), term.variables().size());
+    term.evaluate(x, v, J);
+    return Eigen::Vector3d(v);
+  };
+  const Eigen::Vector3d d(0.03, -0.02, 0.05);
+  const Eigen::VectorXd x0 = pp.initialGuess();
+  const Eigen::Vector3d dv = value(moved(pp, x0, "ball", release + 1, d)) - value(x0);
+  EXPECT_LT((dv + 2.0 * k * d).norm(), 1e-9) << dv.transpose();
+  // Off by default, and not in P3 (whose slices carry the swing themselves).
+  for (const auto& [level, w] : {std::pair{BoundLevel::kSequence, 0.0}, {BoundLevel::kPath, 4.0}}) {
+    PathOptions q = testOptions();
+    q.throwSwingWeight = w;
+    const PathProblem other(t.scene, t.skeleton, level, q);
+    for (const auto& term : other.problem().terms())
+      EXPECT_NE(term.term->name().rfind("throwSwing", 0), 0u) << term.term->name();
+  }
+}
+
 }  // namespace
 }  // namespace corvid::pathopt
