@@ -72,6 +72,8 @@ int run(int argc, char** argv) {
 #endif
   long long seed = 1;
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
+  bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
+  double p1Share = lgp::SearchOptions{}.p1Share;
   bool longCycleDamping = false, smoothPath = false;
   std::string curvature = "differences";
   ArgParser args("corvid solve",
@@ -140,6 +142,16 @@ int run(int argc, char** argv) {
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
             "docs/pathopt.md)");
   args.flag("no-generalise", &noGeneralise, "do not generalise P1 infeasibility to siblings");
+  args.flag("no-goal-distance", &noGoalDistance,
+            "order the queues by cost so far only (no symbolic cost to go, no depth pruning)");
+  args.flag("no-expand-all", &noExpandAll,
+            "expand nodes best first only until a P1 batch is full (not all at once)");
+  args.flag("one-pass-p2", &onePassP2,
+            "make all starts of a P2 at once (not every node's first starts before the others)");
+  args.option("p1-share", &p1Share,
+              "a slot beyond --threads for P1 jobs while P2/P3 chains fill the others, used "
+              "while P1 has had less than this share of the bound seconds (0: none)",
+              0.0, 1.0);
   args.flag("quiet", &quiet, "no progress on stderr");
   if (!args.parse(argc, argv)) return 0;
 
@@ -219,6 +231,10 @@ int run(int argc, char** argv) {
   so.processes = parallel == "processes";
   so.maxDepth = maxDepth;
   so.generalise = !noGeneralise;
+  so.goalDistance = !noGoalDistance;
+  so.expandAll = !noExpandAll;
+  so.twoPassP2 = !onePassP2;
+  so.p1Share = p1Share;
   so.progress = quiet ? nullptr : &std::cerr;
 
   lgp::SummaryInfo info;

@@ -131,6 +131,7 @@ void runPoolTask(BoundWorker& worker, const PoolTask& task,
   first.seed = task.seed;
   first.previous = task.previous.get();
   first.timeLimit = clipToDeadline(task.timeLimit, task.deadline);
+  first.effort = task.effort;
   const BoundOutcome o = evaluateSafely(worker, first);
   emit(0, o);
   if (!task.chained || !o.feasible) return;
@@ -286,6 +287,13 @@ std::uint64_t mixSeed(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
+}
+
+std::uint64_t skeletonSeed(std::uint64_t seed, const std::vector<task::OperatorId>& ops,
+                           int levelIndex) {
+  std::uint64_t h = mixSeed(seed + 0x5eed);
+  for (auto op : ops) h = mixSeed(h ^ static_cast<std::uint64_t>(op + 1));
+  return mixSeed(h ^ static_cast<std::uint64_t>(levelIndex + 1));
 }
 
 }  // namespace corvid::lgp

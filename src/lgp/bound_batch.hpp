@@ -53,6 +53,7 @@ struct PoolTask {
   std::uint64_t seed = 0;
   double timeLimit = 0;                          ///< seconds for the first job; 0 = none
   std::shared_ptr<const BoundOutcome> previous;  ///< outcome one level lower, if any
+  BoundEffort effort = BoundEffort::kAll;        ///< of the first job (the chained: kAll)
   bool chained = false;
   pathopt::BoundLevel chainedLevel = pathopt::BoundLevel::kPath;
   std::uint64_t chainedSeed = 0;
@@ -113,5 +114,12 @@ class BoundPool {
 
 /// A well-mixed 64-bit hash step (splitmix64), for job seeds.
 std::uint64_t mixSeed(std::uint64_t x);
+
+/// The seed of the bound of level index `levelIndex` (0: P1, 1: P2, 2: P3) of the skeleton
+/// `ops`, from the search seed. Every driver uses it (mbts, the skeleton stream, `corvid solve
+/// --skeleton`), so a skeleton's bounds get the same seeds whichever search reaches it and
+/// in whatever order, and `--skeleton` with the same `--seed` repeats them.
+std::uint64_t skeletonSeed(std::uint64_t seed, const std::vector<task::OperatorId>& ops,
+                           int levelIndex);
 
 }  // namespace corvid::lgp

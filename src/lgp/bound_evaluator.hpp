@@ -27,6 +27,19 @@ struct BoundOutcome {
   /// Evaluator-specific data handed to the next level of the same node (e.g. the P2
   /// keyframes that initialise P3).
   std::shared_ptr<const void> warmStart;
+  /// Set on an infeasible outcome of a BoundEffort::kFirst job when the evaluator has more
+  /// starts to try (a kRest job of the same bound may still find it feasible).
+  bool moreStarts = false;
+};
+
+/// How much of its multi-start effort an evaluator spends on a job. The search evaluates a
+/// P2 in two passes: every terminal node's first starts (for the path optimisation: the
+/// plain solve and the first contact side), then, for the nodes where they failed, the other
+/// starts (the other contact sides, restarts), which cost several times more.
+enum class BoundEffort {
+  kAll,    ///< every start
+  kFirst,  ///< the first starts only
+  kRest,   ///< the starts after the first ones, known to have failed
 };
 
 struct BoundJob {
@@ -35,6 +48,7 @@ struct BoundJob {
   std::uint64_t seed = 0;
   const BoundOutcome* previous = nullptr;  ///< this node's outcome one level lower, if any
   double timeLimit = 0;                    ///< seconds; 0 = none
+  BoundEffort effort = BoundEffort::kAll;
 };
 
 class BoundWorker {

@@ -80,7 +80,7 @@ SearchResult evaluateSkeleton(const LgpTask& task, const BoundEvaluator& evaluat
     BoundJob job;
     job.skeleton = &sk;
     job.level = static_cast<pathopt::BoundLevel>(li + 1);
-    job.seed = seed + static_cast<std::uint64_t>(li);
+    job.seed = skeletonSeed(seed, ops, li);
     job.previous = havePrevious ? &previous : nullptr;
     job.timeLimit = std::max(0.0, timeLimit - elapsed());
     BoundOutcome o = worker->evaluate(job);

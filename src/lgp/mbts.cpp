@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "lgp/bound_batch.hpp"
+#include "lgp/goal_distance.hpp"
 #include "lgp/symbolic_state.hpp"
 
 namespace corvid::lgp {
@@ -56,6 +57,7 @@ struct Node {
   std::vector<task::OperatorId> infeasible;  ///< sorted: actions known infeasible here
   std::vector<int> children;
   double symCost = 0;
+  double toGo = 0;  ///< symbolic cost from here to the goal (GoalDistance; 0 when off)
   bool terminal = false;
   bool dead = false;
   Mark mark[3] = {Mark::kUnknown, Mark::kUnknown, Mark::kUnknown};
@@ -112,8 +114,14 @@ class Search {
       : task_(task), evaluator_(ev), opt_(opt), onSolution_(cb) {
     int n = opt.threads > 0 ? opt.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    threads_ = n;
+    if (opt.p1Share > 0) ++n;
     for (int i = 0; i < n; ++i) workers_.push_back(evaluator_.makeWorker());
     buildFrameIndex();
+    if (opt.goalDistance) {
+      distance_ = std::make_unique<GoalDistance>(task_.symbolic, task_.stepCost, opt.maxDepth);
+      result_.stats.symbolicStates = static_cast<long long>(distance_->numStates());
+    }
   }
 
   SearchResult run() {
@@ -124,6 +132,7 @@ class Search {
     root.state = initialState(task_.symbolic);
     root.mark[0] = Mark::kFeasible;
     root.terminal = isGoal(task_.symbolic, root.state);
+    root.toGo = toGo(root.state);
     nodes_.push_back(std::move(root));
     result_.stats.nodes = 1;
     if (!nodes_[0].terminal) expandQueue_.insert(0.0, 0.0, 0);
@@ -137,16 +146,23 @@ class Search {
       }
       if (lane_.nodes.empty()) formLane();
       // Nothing runs and nothing is left to start: every outcome has arrived and merged.
-      if (lane_.nodes.empty() && waiting_.empty() && pool.busy() == 0) {
+      if (lane_.nodes.empty() && waiting_.empty() && retry_.empty() && pool.busy() == 0) {
         result_.status = result_.stats.nodes >= opt_.maxNodes ? SearchStatus::kNodeLimit
                                                               : SearchStatus::kExhausted;
         break;
       }
-      // A free slot goes to the next terminal node's P2 (and P3) first, else to the lane.
+      // A free slot goes to the next terminal node's P2 (and P3) first, then to the other
+      // starts of a P2 whose first starts failed, else to the lane. Chains take at most
+      // `threads` slots; the lane what they leave, and at least the P1 slot.
       while (pool.busy() < pool.slots()) {
-        if (!waiting_.empty())
-          startChain(pool);
-        else if (lane_.next < lane_.nodes.size())
+        const int chains = static_cast<int>(chains_.size());
+        const bool chainSlot = chains < threads_;
+        if (chainSlot && !waiting_.empty())
+          startChain(pool, waiting_, opt_.twoPassP2 ? BoundEffort::kFirst : BoundEffort::kAll);
+        else if (chainSlot && !retry_.empty())
+          startChain(pool, retry_, BoundEffort::kRest);
+        else if (lane_.next < lane_.nodes.size() &&
+                 static_cast<int>(lane_.missing) < std::max(threads_ - chains, p1SlotOpen()))
           startLaneJob(pool);
         else
           break;
@@ -190,13 +206,15 @@ class Search {
     pathopt::Skeleton skeleton;
     double started = 0;
     double p2Finished = 0;
+    BoundEffort effort = BoundEffort::kAll;
   };
 
   /// Next P1 batch, expanding the best nodes until it is full. Leaves the lane empty when
   /// there is nothing to evaluate.
   void formLane() {
     lane_ = Lane{};
-    while (static_cast<int>(liveCount(p1_)) < opt_.batchP1 && !expandQueue_.empty() &&
+    while ((opt_.expandAll || static_cast<int>(liveCount(p1_)) < opt_.batchP1) &&
+           !expandQueue_.empty() &&
            result_.stats.nodes < opt_.maxNodes) {
       int n = expandQueue_.pop();
       if (!nodes_[n].dead) expand(n);
@@ -208,9 +226,12 @@ class Search {
     lane_.finished.assign(lane_.nodes.size(), 0);
   }
 
+  /// From the skeleton, not the node id: the same skeleton gets the same seeds whatever
+  /// order the search reaches it in (skeletonSeed).
   std::uint64_t jobSeed(int node, int li) const {
-    return mixSeed(opt_.seed ^
-                   mixSeed(static_cast<std::uint64_t>(node) * 4 + static_cast<std::uint64_t>(li)));
+    std::vector<task::OperatorId> ops;
+    skeletonOf(node, &ops);
+    return skeletonSeed(opt_.seed, ops, li);
   }
 
   void startLaneJob(BoundPool& pool) {
@@ -228,14 +249,15 @@ class Search {
     pool.start(ticket, std::move(t));
   }
 
-  void startChain(BoundPool& pool) {
-    const int n = waiting_.front();
-    waiting_.pop_front();
+  void startChain(BoundPool& pool, std::deque<int>& queue, BoundEffort effort) {
+    const int n = queue.front();
+    queue.pop_front();
     PoolTask t;
     t.skeleton = skeletonOf(n);
     t.level = pathopt::BoundLevel::kSequence;
     t.seed = jobSeed(n, 1);
     t.timeLimit = opt_.levelTimeLimit[1];
+    t.effort = effort;
     t.previous = nodes_[n].outcome[0];
     t.deadline = startSteady_ + opt_.timeLimit;
     t.chained = true;
@@ -245,6 +267,7 @@ class Search {
     const int ticket = nextTicket_++;
     Chain c;
     c.node = n;
+    c.effort = effort;
     c.skeleton = t.skeleton;
     c.started = elapsed();
     chains_.emplace(ticket, std::move(c));
@@ -262,6 +285,17 @@ class Search {
       const bool p2 = e.stage == 0;
       if (!p2 && e.outcome.status == kNotStartedStatus) return;  // the search is ending
       if (p2) c.p2Finished = finished;
+      if (p2 && c.effort == BoundEffort::kFirst && !e.outcome.feasible && e.outcome.moreStarts) {
+        // The first pass: the node waits for its other starts, behind every first pass.
+        BoundRecord r = boundRecord(c.node, c.skeleton, 2, e.outcome, elapsed());
+        r.status += " (first pass; the other starts are queued)";
+        r.started = c.started;
+        r.finished = finished;
+        addBoundRecord(result_, r);
+        if (!nodes_[c.node].dead) retry_.push_back(c.node);
+        chains_.erase(chain);
+        return;
+      }
       merge(c.node, p2 ? 1 : 2, c.skeleton, e.outcome, p2 ? c.started : c.p2Finished, finished);
       if (!p2 || !nodes_[c.node].outcome[1]) chains_.erase(chain);
       return;
@@ -358,6 +392,10 @@ class Search {
       SymbolicState next = successor(g, parent.state, op);
       bool goal = isGoal(g, next);
       if (parent.depth + 1 >= opt_.maxDepth && !goal) continue;
+      if (distance_ && parent.depth + 1 + distance_->steps(next) > opt_.maxDepth) {
+        ++result_.stats.distancePruned;
+        continue;
+      }
       Node child;
       child.id = static_cast<int>(nodes_.size());
       child.parent = n;
@@ -366,9 +404,10 @@ class Search {
       child.state = std::move(next);
       child.terminal = goal;
       child.symCost = parent.symCost + task_.stepCost[op];
+      child.toGo = toGo(child.state);
       for (auto lit : parent.infeasible)
         if (!touches(op, lit)) child.infeasible.push_back(lit);
-      double priority = parent.p1Path + child.symCost;
+      double priority = parent.p1Path + child.symCost + child.toGo;
       nodes_[n].children.push_back(child.id);
       p1_.insert(priority, breadthKey(child), child.id);
       nodes_.push_back(std::move(child));
@@ -406,7 +445,8 @@ class Search {
     node.outcome[li] = std::make_shared<BoundOutcome>(std::move(o));
     if (li == 0) {
       node.p1Path = (node.parent >= 0 ? nodes_[node.parent].p1Path : 0.0) + node.cost[0];
-      if (!node.terminal) expandQueue_.insert(node.p1Path + node.symCost, breadthKey(node), n);
+      if (!node.terminal)
+        expandQueue_.insert(node.p1Path + node.symCost + node.toGo, breadthKey(node), n);
     } else if (li == 2) {
       Solution s;
       s.node = n;
@@ -492,13 +532,25 @@ class Search {
   std::vector<std::unique_ptr<BoundWorker>> workers_;
   std::vector<std::vector<int>> related_;
   std::vector<Node> nodes_;
-  /// Breadth-first order: symbolic cost (ties go to the older node, the smaller id).
-  static double breadthKey(const Node& n) { return n.symCost; }
+  /// Breadth-first order: symbolic cost so far plus to go (ties go to the older node, the
+  /// smaller id). Without the goal distance, plain breadth first.
+  static double breadthKey(const Node& n) { return n.symCost + n.toGo + 1e-9 * n.toGo; }
+  double toGo(const SymbolicState& s) const { return distance_ ? distance_->cost(s) : 0.0; }
+  /// 1 when the lane may use the P1 slot: P1 solves have had less than p1Share of the
+  /// bound seconds so far.
+  int p1SlotOpen() const {
+    if (opt_.p1Share <= 0) return 0;
+    const double* b = result_.stats.boundSeconds;
+    return b[0] <= opt_.p1Share * (b[0] + b[1] + b[2]) ? 1 : 0;
+  }
+  std::unique_ptr<GoalDistance> distance_;
+  int threads_ = 1;
 
   AlternatingQueue expandQueue_, p1_;
   Lane lane_;
   std::map<int, std::size_t> laneIndex_;  ///< ticket -> lane job
   std::deque<int> waiting_;               ///< terminal nodes waiting for P2, in order
+  std::deque<int> retry_;                 ///< ... for the P2 starts after the first
   std::map<int, Chain> chains_;           ///< running chains by ticket
   int nextTicket_ = 0;
   SearchResult result_;

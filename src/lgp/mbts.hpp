@@ -7,18 +7,23 @@
 /// elsewhere in the subtree of the nearest ancestor that touched one of its frames (or the
 /// root). Anytime: collects solutions (P3-feasible terminal nodes) until N or the time limit.
 ///
+/// Queues: with the goal distance (GoalDistance), by cost so far plus the exact symbolic
+/// cost to go, and nodes that cannot reach the goal within maxDepth are never created.
+///
 /// Scheduling and determinism: P1 jobs (the ones that steer the search) are formed in
 /// fixed-size batches from the queues, evaluated in parallel and merged in batch order. A
 /// terminal node that passes P1 joins a FIFO queue (within a batch, cheapest P1 first); a
-/// free slot goes to the next of them before the next P1 job: its P2 runs, and when feasible
-/// its P3 follows in the same worker, initialised from that P2 (also in a child process),
-/// while the other slots go on with P1 batches. P2/P3 outcomes never change which P1 jobs
-/// come next (terminal nodes have no children), so they are merged as soon as they arrive.
-/// Job seeds derive from the search seed and node ids. For a given seed, the P1 sequence,
-/// the order in which terminal nodes start P2, and every outcome are therefore the same
-/// whatever the thread count and timing, as long as the time limit or the solution count
-/// does not cut the search; the order of the records and solutions of different terminal
-/// nodes is the order in which their solves end.
+/// free slot goes to the next of them before the next P1 job: its P2 runs (first starts
+/// only, with twoPassP2; a node whose first starts fail joins a second FIFO queue for its
+/// other starts, served when the first is empty), and when feasible its P3 follows in the
+/// same worker, initialised from that P2 (also in a child process), while the other slots go
+/// on with P1 batches (and the P1 slot, one beyond `threads`, keeps them going while chains
+/// fill the others). P2/P3 outcomes never change which P1 jobs come next (terminal nodes
+/// have no children), so they are merged as soon as they arrive. Job seeds derive from the
+/// search seed and the skeleton (skeletonSeed). For a given seed, the P1 sequence and every
+/// outcome are therefore the same whatever the thread count and timing, as long as the time
+/// limit or the solution count does not cut the search; the order of the records and
+/// solutions of different terminal nodes is the order in which their solves end.
 
 #include <cstdint>
 #include <functional>
@@ -45,6 +50,22 @@ struct SearchOptions {
   int batchP1 = 8;             ///< P1 jobs per round (independent of threads: determinism)
   long long maxNodes = 2000000;
   bool generalise = true;      ///< the infeasibility generalisation of the original
+  /// Order the queues by cost so far plus the exact symbolic cost to the goal (GoalDistance)
+  /// and never create a node that cannot reach the goal within maxDepth. Off: cost so far
+  /// only, and only non-goal nodes at the depth limit are dropped (the original's rule).
+  bool goalDistance = true;
+  /// Expand every node as soon as its P1 passes, so that the P1 queue orders all fresh
+  /// nodes (off: nodes are expanded best first only until a P1 batch is full).
+  bool expandAll = true;
+  /// P2 in two passes: every terminal node's first starts, then, in a queue of their own,
+  /// the other starts (contact sides, restarts) of the nodes whose first starts failed (off:
+  /// all starts at once, in the order the nodes passed P1).
+  bool twoPassP2 = true;
+  /// One slot more than `threads` (the P1 slot), used only by P1 jobs while P2/P3 chains
+  /// fill the others and while P1 solves have taken less than this share of the bound solve
+  /// seconds so far: the tree keeps growing while long P2 and P3 solves run, without
+  /// starving them. 0: no P1 slot (chains can then stop the tree).
+  double p1Share = 0.25;
   /// Wall seconds per bound solve at P1, P2, P3 (0 = only the search's remaining time).
   double levelTimeLimit[3] = {0, 0, 0};
   std::ostream* progress = nullptr;  ///< live progress lines; null = quiet
@@ -95,6 +116,8 @@ struct SearchStats {
   long long infeasible[3] = {0, 0, 0};
   double boundSeconds[3] = {0, 0, 0};
   long long generalisedPruned = 0;  ///< nodes cut by infeasibility literals
+  long long distancePruned = 0;     ///< nodes not created: goal beyond the depth limit
+  long long symbolicStates = 0;     ///< states enumerated for the goal distance (0: off)
   double elapsed = 0;
   double cpuSeconds = -1;  ///< user + system CPU of the search and its bound jobs; -1: unknown
 };

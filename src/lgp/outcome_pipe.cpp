@@ -23,7 +23,7 @@ std::string outcomeToText(const BoundOutcome& o) {
   json j = {{"feasible", o.feasible},   {"cost", o.cost},
             {"eq", o.eqViolation},      {"ineq", o.ineqViolation},
             {"iterations", o.iterations}, {"seconds", o.seconds},
-            {"status", o.status}};
+            {"status", o.status}, {"moreStarts", o.moreStarts}};
   if (o.trajectory) j["trajectory"] = trajectoryToJson(*o.trajectory);
   return j.dump();
 }
@@ -38,6 +38,7 @@ BoundOutcome outcomeFromText(const std::string& text) {
   o.iterations = j.at("iterations").get<int>();
   o.seconds = j.at("seconds").get<double>();
   o.status = j.at("status").get<std::string>();
+  o.moreStarts = j.value("moreStarts", false);
   if (j.contains("trajectory"))
     o.trajectory = std::make_shared<Trajectory>(
         parseTrajectory(j.at("trajectory").get<std::string>(), "child process"));

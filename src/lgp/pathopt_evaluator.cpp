@@ -21,6 +21,10 @@ class PathoptWorker : public BoundWorker {
     o.seed = static_cast<unsigned>(job.seed & 0xffffffffu);
     if (job.timeLimit > 0) o.timeLimit = std::min(o.timeLimit, job.timeLimit);
     if (job.level == pathopt::BoundLevel::kPose && poseRestarts_ >= 0) o.restarts = poseRestarts_;
+    if (job.level != pathopt::BoundLevel::kPath)
+      o.starts = job.effort == BoundEffort::kFirst  ? pathopt::PathOptions::Starts::kFirst
+                 : job.effort == BoundEffort::kRest ? pathopt::PathOptions::Starts::kRest
+                                                    : pathopt::PathOptions::Starts::kAll;
     const pathopt::BoundResult* init = nullptr;
     if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
       init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());
@@ -61,6 +65,13 @@ class PathoptWorker : public BoundWorker {
       }
     }
     if (job.level == pathopt::BoundLevel::kSequence && r->feasible) out.warmStart = r;
+    const bool fallback = job.level == pathopt::BoundLevel::kPose ||
+                          job.level == pathopt::BoundLevel::kSequence
+                              ? o.curvatureFallback
+                              : false;
+    out.moreStarts = !r->feasible && job.effort == BoundEffort::kFirst &&
+                     (o.restarts > 0 || fallback ||
+                      (job.level == pathopt::BoundLevel::kSequence && o.contactSides > 0));
     return out;
   }
 

@@ -52,6 +52,8 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
                 {"infeasible", {s.infeasible[0], s.infeasible[1], s.infeasible[2]}},
                 {"boundSeconds", {s.boundSeconds[0], s.boundSeconds[1], s.boundSeconds[2]}},
                 {"generalisedPruned", s.generalisedPruned},
+                {"distancePruned", s.distancePruned},
+                {"symbolicStates", s.symbolicStates},
                 {"elapsed", s.elapsed}};
   if (s.cpuSeconds >= 0) j["stats"]["cpuSeconds"] = s.cpuSeconds;
   json evals = json::array();

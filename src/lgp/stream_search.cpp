@@ -130,11 +130,7 @@ class StreamSearch {
     return s;
   }
 
-  std::uint64_t seedOf(const Ops& ops, int li) const {
-    std::uint64_t h = mixSeed(opt_.seed + 0x5eed);
-    for (auto op : ops) h = mixSeed(h ^ static_cast<std::uint64_t>(op + 1));
-    return mixSeed(h ^ static_cast<std::uint64_t>(li + 1));
-  }
+  std::uint64_t seedOf(const Ops& ops, int li) const { return skeletonSeed(opt_.seed, ops, li); }
 
   double jobTimeLimit(int li) const {
     double remaining = std::max(0.0, opt_.timeLimit - elapsed());

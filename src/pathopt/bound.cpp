@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -147,8 +148,20 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
     x0 = omplInitialGuess(scene, skeleton, options, *coarseX, x0, &rep);
     init = " (" + rep.summary() + ")";
   }
-  BoundResult r = solveBuilt(pp, x0, options, timeLimit);
-  r.message += init;
+  // The path level and the P2 inside a P3 always make every start.
+  const PathOptions::Starts starts =
+      level == BoundLevel::kPath || coarse ? PathOptions::Starts::kAll : options.starts;
+  BoundResult r;
+  if (starts == PathOptions::Starts::kRest) {
+    // The plain solve failed in an earlier call: any start that ends is better than it.
+    r.level = level;
+    r.status = BoundStatus::kInfeasible;
+    r.equalityViolation = std::numeric_limits<double>::infinity();
+    r.message = "every start after the first failed";
+  } else {
+    r = solveBuilt(pp, x0, options, timeLimit);
+    r.message += init;
+  }
   // Budgets are CPU seconds of this thread, like the solver's limit: how a bound ends does
   // not depend on the machine's load.
   auto used = [&] { return optim::threadCpuSeconds() - cpu0; };
@@ -158,7 +171,11 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
     int total = r.iterations;
     // With pushEndOnSides, per side a long pusher first meets its object end-on, then side-on.
     const int variants = options.pushEndOnSides ? 2 : 1;
-    for (int a = 0; a < variants * options.contactSides; ++a) {
+    // kFirst tries the first side only (in the puzzles most P2s that lead to a solution
+    // are found there), kRest the others.
+    const int aBegin = starts == PathOptions::Starts::kRest ? variants : 0;
+    const int aEnd = starts == PathOptions::Starts::kFirst ? variants : variants * options.contactSides;
+    for (int a = aBegin; a < aEnd; ++a) {
       const int k = a / variants;
       const bool endOn = variants == 2 && a % 2 == 0;
       if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
@@ -215,6 +232,7 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       if (r.feasible) return r;
     }
   }
+  if (starts == PathOptions::Starts::kFirst) return r;
   if (!r.feasible && level != BoundLevel::kPath && options.restarts > 0) {
     const std::vector<int> robot = pp.robotVariables();
     std::mt19937 rng(options.seed * 7919u + static_cast<unsigned>(level));

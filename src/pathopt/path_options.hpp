@@ -126,6 +126,14 @@ struct PathOptions {
   /// stationary points of the violation; another start often leaves them (the original
   /// added noise to every start).
   int restarts = 2;
+  /// Which starts a P1 or P2 solve makes (the search's two passes over a P2, docs/lgp.md).
+  /// kAll: the plain solve, then as needed the contact sides, the restarts and the other
+  /// Hessian. kFirst: the plain solve and, for a P2 with a strike or push, the first contact
+  /// side. kRest: everything after those, whose outcome the caller knows to be infeasible.
+  /// A kFirst then a kRest solve of the same bound and seed make the same starts as one
+  /// kAll solve, each with its own time limit.
+  enum class Starts { kAll, kFirst, kRest };
+  Starts starts = Starts::kAll;
   /// P2: when a solve of a skeleton with an impulse exchange or a push ends infeasible, try
   /// up to this many contact sides before the perturbed restarts: for the k-th horizontal
   /// direction d (starting from the one that points from the struck object towards the

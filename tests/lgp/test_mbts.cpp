@@ -10,7 +10,9 @@
 #include <set>
 #include <thread>
 
+#include "lgp/goal_distance.hpp"
 #include "lgp/mbts.hpp"
+#include "lgp/symbolic_state.hpp"
 
 namespace corvid::lgp {
 namespace {
@@ -427,6 +429,194 @@ TEST(Mbts, NearlyFreeStepsDoNotStarveShallowAlternatives) {
   ASSERT_EQ(r.status, SearchStatus::kSolutions);
   EXPECT_EQ(skeletonText(r.solutions[0].skeleton), "(grasp h tool) (pull tool ball) (grasp g ball)");
   EXPECT_LT(r.stats.nodes, 1000);
+}
+
+}  // namespace
+}  // namespace corvid::lgp
+
+namespace corvid::lgp {
+namespace {
+
+/// A chain a -> b -> c (goal c) by steps s1, s2, s3, and a "wave" that changes nothing.
+LgpTask makeChainTask() {
+  LgpTask t;
+  auto& g = t.symbolic;
+  for (const char* f : {"a", "b", "c"}) g.facts.push_back({f, {}, false});
+  auto op = [&](std::string name, std::vector<task::Literal> pre, std::vector<task::FactId> add) {
+    task::Operator o;
+    o.name = name;
+    o.precondition = pre;
+    for (auto f : add) o.effects.push_back({{}, f, false});
+    g.operators.push_back(o);
+    pathopt::SkeletonStep s;
+    s.action = name;
+    t.steps.push_back(s);
+    t.relatedFrames.push_back({name});
+    t.stepCost.push_back(0.1);
+  };
+  op("s1", {}, {0});
+  op("s2", {{0, false}}, {1});
+  op("s3", {{1, false}}, {2});
+  op("wave", {}, {});
+  g.goal = {{2, false}};
+  t.goalText = {"(c)"};
+  return t;
+}
+
+TEST(GoalDistance, IsTheExactSymbolicDistanceWithinTheDepthLimit) {
+  const LgpTask t = makeChainTask();
+  GoalDistance d(t.symbolic, t.stepCost, 6);
+  ASSERT_TRUE(d.complete());
+  // {}, {a}, {a b}, {a b c}: wave and repeated steps lead back to the same states.
+  EXPECT_EQ(d.numStates(), 4u);
+  SymbolicState s = initialState(t.symbolic);
+  EXPECT_EQ(d.steps(s), 3);
+  EXPECT_NEAR(d.cost(s), 0.3, 1e-12);
+  s = successor(t.symbolic, s, 0);
+  EXPECT_EQ(d.steps(s), 2);
+  s = successor(t.symbolic, successor(t.symbolic, s, 1), 2);
+  EXPECT_EQ(d.steps(s), 0);
+  // Two steps cannot reach the goal: the enumeration stops before it.
+  GoalDistance shallow(t.symbolic, t.stepCost, 2);
+  EXPECT_TRUE(shallow.complete());
+  EXPECT_EQ(shallow.steps(initialState(t.symbolic)), GoalDistance::kUnreachable);
+  // Over the state cap: no information rather than a wrong one.
+  GoalDistance capped(t.symbolic, t.stepCost, 6, 2);
+  EXPECT_FALSE(capped.complete());
+  EXPECT_EQ(capped.steps(initialState(t.symbolic)), 0);
+  EXPECT_EQ(capped.cost(initialState(t.symbolic)), 0.0);
+}
+
+/// Every bound feasible; costs 1 per step.
+class AllFeasibleEvaluator : public BoundEvaluator {
+ public:
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      BoundOutcome evaluate(const BoundJob& job) override {
+        BoundOutcome o;
+        o.feasible = true;
+        o.cost = static_cast<double>(job.skeleton->steps.size());
+        o.status = "converged";
+        return o;
+      }
+    };
+    return std::make_unique<W>();
+  }
+};
+
+TEST(Mbts, NodesThatCannotReachTheGoalWithinTheDepthLimitAreNeverEvaluated) {
+  const LgpTask t = makeChainTask();
+  SearchOptions o = quietOptions();
+  o.maxDepth = 3;
+  o.solutions = 100;
+  SearchResult r = solveMbts(t, AllFeasibleEvaluator(), o);
+  EXPECT_EQ(r.status, SearchStatus::kExhausted);
+  // Only the chain itself: any wave leaves the goal four steps away.
+  EXPECT_EQ(levelTrace(r, 1), "(s1)+1.000000\n(s1) (s2)+2.000000\n(s1) (s2) (s3)+3.000000\n");
+  ASSERT_EQ(r.solutions.size(), 1u);
+  EXPECT_GT(r.stats.distancePruned, 0);
+  EXPECT_EQ(r.stats.symbolicStates, 4);
+  // Without it, the original rule drops only non-goal nodes at the depth limit.
+  o.goalDistance = false;
+  SearchResult plain = solveMbts(t, AllFeasibleEvaluator(), o);
+  EXPECT_EQ(plain.solutions.size(), 1u);
+  EXPECT_EQ(plain.stats.distancePruned, 0);
+  EXPECT_GT(plain.stats.bounds[0], 3);
+  // Two steps: the goal is out of reach, and not one bound is solved.
+  o.goalDistance = true;
+  o.maxDepth = 2;
+  SearchResult none = solveMbts(t, AllFeasibleEvaluator(), o);
+  EXPECT_EQ(none.status, SearchStatus::kExhausted);
+  EXPECT_TRUE(none.records.empty());
+}
+
+/// TableEvaluator, except that the P2 of `hard` fails at its first start (with more starts
+/// to come) and is feasible with the others; `slowSeconds` of sleep in every P2 of `slow`.
+class TwoPassEvaluator : public BoundEvaluator {
+ public:
+  TwoPassEvaluator(std::string hard, std::string slow = "", double slowSeconds = 0)
+      : hard_(std::move(hard)), slow_(std::move(slow)), slowSeconds_(slowSeconds) {}
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      std::string hard, slow;
+      double slowSeconds;
+      BoundOutcome evaluate(const BoundJob& job) override {
+        BoundOutcome o = TableEvaluator().makeWorker()->evaluate(job);
+        const std::string text = skeletonText(*job.skeleton);
+        if (job.level != BoundLevel::kSequence) return o;
+        if (text == slow) std::this_thread::sleep_for(std::chrono::duration<double>(slowSeconds));
+        if (text == hard && job.effort == BoundEffort::kFirst) {
+          o.feasible = false;
+          o.moreStarts = true;
+          o.status = "infeasible";
+        }
+        if (text == hard && job.effort == BoundEffort::kRest) o.status = "converged (rest)";
+        return o;
+      }
+    };
+    auto w = std::make_unique<W>();
+    w->hard = hard_;
+    w->slow = slow_;
+    w->slowSeconds = slowSeconds_;
+    return w;
+  }
+
+ private:
+  std::string hard_, slow_;
+  double slowSeconds_;
+};
+
+TEST(Mbts, ASecondPassGivesAP2ItsOtherStartsAfterEveryFirstPass) {
+  const LgpTask t = makeTask();
+  const std::string pull = "(grasp h tool) (pull tool ball) (grasp g ball)";
+  SearchOptions o = quietOptions();
+  o.solutions = 1000;
+  SearchResult r = solveMbts(t, TwoPassEvaluator(pull), o);
+  ASSERT_EQ(r.solutions.size(), 4u);
+  std::vector<const BoundRecord*> p2;
+  for (const auto& rec : r.records)
+    if (rec.level == 2 && rec.skeleton == pull) p2.push_back(&rec);
+  ASSERT_EQ(p2.size(), 2u);
+  EXPECT_FALSE(p2[0]->feasible);
+  EXPECT_NE(p2[0]->status.find("first pass; the other starts are queued"), std::string::npos);
+  EXPECT_TRUE(p2[1]->feasible);
+  EXPECT_EQ(p2[1]->status, "converged (rest)");
+  EXPECT_GE(p2[1]->started, p2[0]->finished);
+  // One pass: the node's P2 makes all its starts at once and it is found first again.
+  o.twoPassP2 = false;
+  o.solutions = 1;
+  SearchResult one = solveMbts(t, TwoPassEvaluator(pull), o);
+  ASSERT_EQ(one.solutions.size(), 1u);
+  EXPECT_EQ(skeletonText(one.solutions[0].skeleton), pull);
+  for (const auto& rec : one.records) EXPECT_EQ(rec.status.find("first pass"), std::string::npos);
+}
+
+TEST(Mbts, TheP1SlotKeepsTheTreeGrowingWhileAChainRuns) {
+  const LgpTask t = makeTask();
+  const std::string pull = "(grasp h tool) (pull tool ball) (grasp g ball)";
+  for (bool p1Slot : {true, false}) {
+    SearchOptions o = quietOptions();
+    o.solutions = 1000;
+    o.threads = 1;
+    o.p1Share = p1Slot ? 1.0 : 0.0;
+    SearchResult r = solveMbts(t, TwoPassEvaluator("", pull, 0.4), o);
+    ASSERT_EQ(r.solutions.size(), 4u);
+    double from = -1, to = -1;
+    for (const auto& rec : r.records)
+      if (rec.level == 2 && rec.skeleton == pull) {
+        from = rec.started;
+        to = rec.finished;
+      }
+    ASSERT_GT(to, from);
+    int during = 0;
+    for (const auto& rec : r.records)
+      if (rec.level == 1 && rec.started > from && rec.finished < to) ++during;
+    if (p1Slot) {
+      EXPECT_GT(during, 0) << "P1 jobs ran beside the slow P2";
+    } else {
+      EXPECT_EQ(during, 0) << "one slot: the lane waits for the chain";
+    }
+  }
 }
 
 }  // namespace
