@@ -190,4 +190,27 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   EXPECT_NE(err().find("differences"), std::string::npos) << err();
 }
 
+TEST_F(SolveCli, TheSearchOrderFlagsReachTheSummaryAndTheGoalDistanceIsCounted) {
+  auto o = solve("box-on-tray", "mbts", {"--one-pass-p2", "--no-expand-all", "--p1-share", "0.5"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  json s = summary();
+  EXPECT_EQ(s["settings"]["one-pass-p2"], "true");
+  EXPECT_EQ(s["settings"]["no-expand-all"], "true");
+  EXPECT_EQ(s["settings"]["no-goal-distance"], "false");
+  EXPECT_EQ(s["settings"]["p1-share"], "0.5");
+  EXPECT_GT(s["stats"]["symbolicStates"].get<int>(), 1);
+  for (const auto& e : s["evaluations"])
+    EXPECT_EQ(e["status"].get<std::string>().find("first pass"), std::string::npos) << e.dump();
+  o = solve("box-on-tray", "mbts", {"--no-goal-distance"});
+  ASSERT_EQ(o.exitCode, 0) << err();
+  s = summary();
+  EXPECT_EQ(s["stats"]["symbolicStates"], 0);
+  EXPECT_EQ(s["stats"]["distancePruned"], 0);
+  o = solve("box-on-tray", "mbts", {"--p1-share", "1.5"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("p1-share"), std::string::npos) << err();
+}
+
 }  // namespace

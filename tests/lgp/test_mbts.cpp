@@ -10,6 +10,8 @@
 #include <set>
 #include <thread>
 
+#include "lgp/bound_batch.hpp"
+#include "lgp/fixed_skeleton.hpp"
 #include "lgp/goal_distance.hpp"
 #include "lgp/mbts.hpp"
 #include "lgp/symbolic_state.hpp"
@@ -542,6 +544,7 @@ class TwoPassEvaluator : public BoundEvaluator {
       double slowSeconds;
       BoundOutcome evaluate(const BoundJob& job) override {
         BoundOutcome o = TableEvaluator().makeWorker()->evaluate(job);
+        o.seconds = 0.01;  // what the P1 share counts
         const std::string text = skeletonText(*job.skeleton);
         if (job.level != BoundLevel::kSequence) return o;
         if (text == slow) std::this_thread::sleep_for(std::chrono::duration<double>(slowSeconds));
@@ -594,11 +597,14 @@ TEST(Mbts, ASecondPassGivesAP2ItsOtherStartsAfterEveryFirstPass) {
 TEST(Mbts, TheP1SlotKeepsTheTreeGrowingWhileAChainRuns) {
   const LgpTask t = makeTask();
   const std::string pull = "(grasp h tool) (pull tool ball) (grasp g ball)";
-  for (bool p1Slot : {true, false}) {
+  // Share 1: always open; 1e-6: closed as soon as P1 has had any time and the P2 none;
+  // 0: no P1 slot.
+  for (double share : {1.0, 1e-6, 0.0}) {
+    const bool p1Slot = share == 1.0;
     SearchOptions o = quietOptions();
     o.solutions = 1000;
     o.threads = 1;
-    o.p1Share = p1Slot ? 1.0 : 0.0;
+    o.p1Share = share;
     SearchResult r = solveMbts(t, TwoPassEvaluator("", pull, 0.4), o);
     ASSERT_EQ(r.solutions.size(), 4u);
     double from = -1, to = -1;
@@ -614,9 +620,63 @@ TEST(Mbts, TheP1SlotKeepsTheTreeGrowingWhileAChainRuns) {
     if (p1Slot) {
       EXPECT_GT(during, 0) << "P1 jobs ran beside the slow P2";
     } else {
-      EXPECT_EQ(during, 0) << "one slot: the lane waits for the chain";
+      EXPECT_EQ(during, 0) << "share " << share << ": the lane waits for the chain";
     }
   }
+}
+
+}  // namespace
+}  // namespace corvid::lgp
+
+namespace corvid::lgp {
+namespace {
+
+/// Records the seed of every job by level and skeleton.
+class SeedLog : public BoundEvaluator {
+ public:
+  std::unique_ptr<BoundWorker> makeWorker() const override {
+    struct W : BoundWorker {
+      const SeedLog* log;
+      BoundOutcome evaluate(const BoundJob& job) override {
+        {
+          std::lock_guard<std::mutex> lock(log->mutex);
+          log->seeds[std::to_string(static_cast<int>(job.level)) + " " +
+                     skeletonText(*job.skeleton)] = job.seed;
+        }
+        return TableEvaluator().makeWorker()->evaluate(job);
+      }
+    };
+    auto w = std::make_unique<W>();
+    w->log = this;
+    return w;
+  }
+  mutable std::mutex mutex;
+  mutable std::map<std::string, std::uint64_t> seeds;
+};
+
+TEST(Mbts, ASkeletonGetsTheSameSeedsInTheSearchAndAlone) {
+  const LgpTask t = makeTask();
+  SeedLog inSearch, alone, otherOrder;
+  SearchOptions o = quietOptions();
+  o.solutions = 1000;
+  o.seed = 5;
+  solveMbts(t, inSearch, o);
+  // Another search order (no goal distance, expansion on demand) reaches the same nodes.
+  o.goalDistance = false;
+  o.expandAll = false;
+  solveMbts(t, otherOrder, o);
+  const std::vector<task::OperatorId> pull{0, 1, 2};
+  evaluateSkeleton(t, alone, pull, 5, 30);
+  const std::string text = "(grasp h tool) (pull tool ball) (grasp g ball)";
+  for (int level = 1; level <= 3; ++level) {
+    const std::string key = std::to_string(level) + " " + text;
+    ASSERT_EQ(alone.seeds.count(key), 1u) << key;
+    EXPECT_EQ(inSearch.seeds.at(key), alone.seeds.at(key)) << key;
+    EXPECT_EQ(otherOrder.seeds.at(key), alone.seeds.at(key)) << key;
+    EXPECT_EQ(alone.seeds.at(key), skeletonSeed(5, pull, level - 1));
+  }
+  EXPECT_NE(skeletonSeed(5, pull, 0), skeletonSeed(6, pull, 0));
+  EXPECT_NE(skeletonSeed(5, pull, 0), skeletonSeed(5, {0, 1}, 0));
 }
 
 }  // namespace
