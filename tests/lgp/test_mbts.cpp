@@ -21,6 +21,24 @@ namespace {
 
 using pathopt::BoundLevel;
 
+/// Appends a ground operator with unconditional adds, its skeleton step (no mode effects),
+/// its frames (`args`, or the name when it has none) and symbolic cost 0.1.
+void addOperator(LgpTask& t, const std::string& name, const std::vector<std::string>& args,
+                 const std::vector<task::Literal>& pre, const std::vector<task::FactId>& add) {
+  task::Operator o;
+  o.name = name;
+  o.args = args;
+  o.precondition = pre;
+  for (auto f : add) o.effects.push_back({{}, f, false});
+  t.symbolic.operators.push_back(o);
+  pathopt::SkeletonStep s;
+  s.action = name;
+  s.args = args;
+  t.steps.push_back(s);
+  t.relatedFrames.push_back(args.empty() ? std::vector<std::string>{name} : args);
+  t.stepCost.push_back(0.1);
+}
+
 /// Two grippers g, h; a tool; a ball out of reach until the tool pulls it.
 /// Facts: 0 tool-held, 1 ball-near, 2 ball-held, 3 g-busy.
 LgpTask makeTask() {
@@ -30,18 +48,7 @@ LgpTask makeTask() {
     g.facts.push_back({f, {}, false});
   auto op = [&](std::string name, std::vector<std::string> args,
                 std::vector<task::Literal> pre, std::vector<task::FactId> add) {
-    task::Operator o;
-    o.name = name;
-    o.args = args;
-    o.precondition = pre;
-    for (auto f : add) o.effects.push_back({{}, f, false});
-    g.operators.push_back(o);
-    pathopt::SkeletonStep s;
-    s.action = name;
-    s.args = args;
-    t.steps.push_back(s);
-    t.relatedFrames.push_back(args);
-    t.stepCost.push_back(0.1);
+    addOperator(t, name, args, pre, add);
   };
   op("grasp", {"h", "tool"}, {{0, true}}, {0});               // 0
   op("pull", {"tool", "ball"}, {{0, false}, {1, true}}, {1});  // 1
@@ -380,11 +387,6 @@ TEST(Mbts, TimeLimitZeroReturnsAtOnce) {
   EXPECT_TRUE(r.records.empty());
 }
 
-}  // namespace
-}  // namespace corvid::lgp
-
-namespace corvid::lgp {
-namespace {
 
 /// P1 of a node costs its own step: 0 for the three "spin" steps (like a throw or a flight,
 /// whose P1 is nearly free), 1 for the others; every bound is feasible unless the ball is
@@ -433,11 +435,6 @@ TEST(Mbts, NearlyFreeStepsDoNotStarveShallowAlternatives) {
   EXPECT_LT(r.stats.nodes, 1000);
 }
 
-}  // namespace
-}  // namespace corvid::lgp
-
-namespace corvid::lgp {
-namespace {
 
 /// A chain a -> b -> c (goal c) by steps s1, s2, s3, and a "wave" that changes nothing.
 LgpTask makeChainTask() {
@@ -445,16 +442,7 @@ LgpTask makeChainTask() {
   auto& g = t.symbolic;
   for (const char* f : {"a", "b", "c"}) g.facts.push_back({f, {}, false});
   auto op = [&](std::string name, std::vector<task::Literal> pre, std::vector<task::FactId> add) {
-    task::Operator o;
-    o.name = name;
-    o.precondition = pre;
-    for (auto f : add) o.effects.push_back({{}, f, false});
-    g.operators.push_back(o);
-    pathopt::SkeletonStep s;
-    s.action = name;
-    t.steps.push_back(s);
-    t.relatedFrames.push_back({name});
-    t.stepCost.push_back(0.1);
+    addOperator(t, name, {}, pre, add);
   };
   op("s1", {}, {0});
   op("s2", {{0, false}}, {1});
@@ -625,11 +613,6 @@ TEST(Mbts, TheP1SlotKeepsTheTreeGrowingWhileAChainRuns) {
   }
 }
 
-}  // namespace
-}  // namespace corvid::lgp
-
-namespace corvid::lgp {
-namespace {
 
 /// Records the seed of every job by level and skeleton.
 class SeedLog : public BoundEvaluator {
