@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <deque>
 #include <map>
 #include <ostream>
 #include <set>
@@ -199,8 +198,8 @@ class Search {
     std::size_t next = 0;     ///< the next job to start
     std::size_t missing = 0;  ///< started jobs whose outcome has not arrived
   };
-  /// A terminal node's P2 with its P3 chained in the same worker; chains start in the order
-  /// their nodes passed P1 (`waiting_`).
+  /// A terminal node's P2 with its P3 chained in the same worker; chains start alternately
+  /// cheapest (path P1 cost + symbolic cost) and oldest first (`waiting_`).
   struct Chain {
     int node = 0;
     pathopt::Skeleton skeleton;
@@ -249,9 +248,8 @@ class Search {
     pool.start(ticket, std::move(t));
   }
 
-  void startChain(BoundPool& pool, std::deque<int>& queue, BoundEffort effort) {
-    const int n = queue.front();
-    queue.pop_front();
+  void startChain(BoundPool& pool, AlternatingQueue& queue, BoundEffort effort) {
+    const int n = popFront(queue);
     PoolTask t;
     t.skeleton = skeletonOf(n);
     t.level = pathopt::BoundLevel::kSequence;
@@ -292,7 +290,8 @@ class Search {
         r.started = c.started;
         r.finished = finished;
         addBoundRecord(result_, r);
-        if (!nodes_[c.node].dead) retry_.push_back(c.node);
+        if (!nodes_[c.node].dead)
+          retry_.insert(chainKey(nodes_[c.node]), static_cast<double>(chainSeq_++), c.node);
         chains_.erase(chain);
         return;
       }
@@ -308,19 +307,15 @@ class Search {
     laneIndex_.erase(it);
   }
 
-  /// Merges the P1 batch in batch order; its terminal nodes that passed join the P2 queue,
-  /// cheapest first (P1 cost + symbolic cost), behind those of earlier batches.
+  /// Merges the P1 batch in batch order; its terminal nodes that passed join the P2 queue.
   void mergeLane() {
-    std::vector<std::pair<double, int>> terminals;
     for (std::size_t i = 0; i < lane_.nodes.size(); ++i) {
       const int n = lane_.nodes[i];
       merge(n, 0, lane_.skeletons[i], lane_.outcomes[i], lane_.started[i], lane_.finished[i]);
       const Node& node = nodes_[n];
       if (node.terminal && node.mark[0] == Mark::kFeasible && !node.dead)
-        terminals.push_back({node.p1Path + node.symCost, n});
+        waiting_.insert(chainKey(node), static_cast<double>(chainSeq_++), n);
     }
-    std::stable_sort(terminals.begin(), terminals.end());
-    for (const auto& t : terminals) waiting_.push_back(t.second);
     lane_ = Lane{};
     laneIndex_.clear();
   }
@@ -549,8 +544,13 @@ class Search {
   AlternatingQueue expandQueue_, p1_;
   Lane lane_;
   std::map<int, std::size_t> laneIndex_;  ///< ticket -> lane job
-  std::deque<int> waiting_;               ///< terminal nodes waiting for P2, in order
-  std::deque<int> retry_;                 ///< ... for the P2 starts after the first
+  /// Terminal nodes waiting for P2 (first pass), and for the P2 starts after the first pass,
+  /// served alternately cheapest first (as the original took P2 on the terminal node with
+  /// the best P1) and oldest first (cheapest alone let every cheaper newcomer pass a node:
+  /// p1's solution waited for 30 s behind them).
+  AlternatingQueue waiting_, retry_;
+  long long chainSeq_ = 0;
+  static double chainKey(const Node& n) { return n.p1Path + n.symCost; }
   std::map<int, Chain> chains_;           ///< running chains by ticket
   int nextTicket_ = 0;
   SearchResult result_;

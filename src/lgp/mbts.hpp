@@ -12,10 +12,10 @@
 ///
 /// Scheduling and determinism: P1 jobs (the ones that steer the search) are formed in
 /// fixed-size batches from the queues, evaluated in parallel and merged in batch order. A
-/// terminal node that passes P1 joins a FIFO queue (within a batch, cheapest P1 first); a
-/// free slot goes to the next of them before the next P1 job: its P2 runs (first starts
-/// only, with twoPassP2; a node whose first starts fail joins a second FIFO queue for its
-/// other starts, served when the first is empty), and when feasible its P3 follows in the
+/// terminal node that passes P1 joins a queue served alternately cheapest (path P1 cost +
+/// symbolic cost) and oldest first; a free slot goes to the next of them before the next
+/// P1 job: its P2 runs (first starts only, with twoPassP2; a node whose first starts fail
+/// joins a second such queue for its other starts, served when the first is empty), and when feasible its P3 follows in the
 /// same worker, initialised from that P2 (also in a child process), while the other slots go
 /// on with P1 batches (and the P1 slot, one beyond `threads`, keeps them going while chains
 /// fill the others). P2/P3 outcomes never change which P1 jobs come next (terminal nodes
