@@ -208,8 +208,9 @@ class Search {
     BoundEffort effort = BoundEffort::kAll;
   };
 
-  /// Next P1 batch, expanding the best nodes until it is full. Leaves the lane empty when
-  /// there is nothing to evaluate.
+  /// Next P1 batch: expands every node waiting for it (expandAll) or the best ones until the
+  /// batch is full, then takes the batch from the P1 queue. Leaves the lane empty when there
+  /// is nothing to evaluate.
   void formLane() {
     lane_ = Lane{};
     while ((opt_.expandAll || static_cast<int>(liveCount(p1_)) < opt_.batchP1) &&
