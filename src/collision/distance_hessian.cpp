@@ -142,4 +142,59 @@ bool addNormalHessian(const geometry::SceneState& s, int a, int b, const Distanc
   return true;
 }
 
+bool contactNormalJacobian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
+                           Eigen::MatrixXd& Jn) {
+  if (r.coresOverlap) return false;
+  const geometry::Shape& sa = s.scene().frame(a).shape;
+  const geometry::Shape& sb = s.scene().frame(b).shape;
+  const Eigen::Vector3d& n = r.normal;
+  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
+  const double rho = (ca - cb).norm();
+  if (!(rho > 1e-9)) return false;
+  std::vector<Eigen::Vector3d> da, db;
+  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
+      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
+    return false;
+  auto columns = [&]() { return static_cast<int>(da.size() + db.size()); };
+  auto assemble = [&](Eigen::Matrix3Xd& M) {
+    M.resize(3, columns());
+    int k = 0;
+    for (const auto& e : da) M.col(k++) = s.rotation(a) * e;
+    for (const auto& e : db) M.col(k++) = -(s.rotation(b) * e);
+  };
+  Eigen::Matrix3Xd M;
+  assemble(M);
+  if (M.cols() >= 3 || (M.cols() == 2 && (M.transpose() * M).determinant() < 1e-8)) {
+    if (da.size() > db.size())
+      db.clear();
+    else
+      da.clear();
+    assemble(M);
+  }
+  Eigen::MatrixXd Ja, Jb;
+  s.jacobianWorldPoint(a, ca, Ja);
+  s.jacobianWorldPoint(b, cb, Jb);
+  const Eigen::Matrix3d nn = n * n.transpose();
+  if (M.cols() == 0) {
+    Jn = (Eigen::Matrix3d::Identity() - nn) * (Ja - Jb) / rho;
+    return true;
+  }
+  const Eigen::MatrixXd MtM = M.transpose() * M;
+  const Eigen::Matrix3d P =
+      Eigen::Matrix3d::Identity() - M * MtM.ldlt().solve(M.transpose()) - nn;
+  Jn = P * (Ja - Jb) / rho;
+  Eigen::MatrixXd G(M.cols(), s.scene().numQ()), Je;
+  int k = 0;
+  for (const auto& e : da) {
+    s.jacobianVector(a, e, Je);
+    G.row(k++) = n.transpose() * Je;
+  }
+  for (const auto& e : db) {
+    s.jacobianVector(b, e, Je);
+    G.row(k++) = -n.transpose() * Je;
+  }
+  Jn -= M * MtM.ldlt().solve(G);
+  return true;
+}
+
 }  // namespace corvid::collision

@@ -47,4 +47,15 @@ bool addNormalHessian(const geometry::SceneState& s, int a, int b, const Distanc
                       const Eigen::Vector3d& mu, double w, Eigen::Ref<Eigen::MatrixXd> H,
                       Eigen::MatrixXd& Jn);
 
+/// Jn = dn/dq (3 x numQ) of the contact normal in closed form, for every witness of
+/// sphere, capsule and box cores. Locally n is the unit normal between the affine hulls of
+/// the two witness features: with Delta = c_a - c_b = rho n, the features' directions M
+/// (as in addDistanceHessian) and P the projector onto the complement of their span,
+///   dn = (P - n n^T) Jd / rho - M (M^T M)^-1 G,   G_k = n^T dM_k/dq,   Jd = J(c_a) - J(c_b).
+/// Parallel features (no unique witness pair) use the piece through the reported witness,
+/// as addDistanceHessian does. Returns false (Jn untouched) for overlapping or touching
+/// cores and for cylinder or mesh cores; the caller then needs another derivative.
+bool contactNormalJacobian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
+                           Eigen::MatrixXd& Jn);
+
 }  // namespace corvid::collision

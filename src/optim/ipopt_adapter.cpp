@@ -320,6 +320,15 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const 
   finalMult_.constraints = Eigen::Map<const Eigen::VectorXd>(lambda, m);
 }
 
+bool IpoptAdapter::stallSumOk() const {
+  if (!(options_.stallViolationSum > 0)) return true;
+  // The last evaluated point is the accepted iterate: the line search evaluates its trial
+  // points, and the callback follows the acceptance.
+  if (!evalOk_) return false;
+  const Violation v = violation(eval_);
+  return v.equalitySum + v.inequalitySum <= options_.stallViolationSum;
+}
+
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
                                          Ipopt::Number f, Ipopt::Number infPr, Ipopt::Number,
                                          Ipopt::Number,
@@ -328,7 +337,7 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
   if (options_.stallIterations > 0 && mode == Ipopt::RegularMode) {
-    if (infPr <= options_.stallConstraintTolerance) {
+    if (infPr <= options_.stallConstraintTolerance && stallSumOk()) {
       objectiveHistory_.push_back(f);
       const int n = static_cast<int>(objectiveHistory_.size());
       if (n > options_.stallIterations) {

@@ -51,6 +51,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   int jacobianNonzeros() const { return static_cast<int>(jacRow_.size()); }
   bool timedOut() const { return timedOut_; }
   bool stalled() const { return stalled_; }
+  /// The stall stop's summed-violation condition (SolverOptions::stallViolationSum).
+  bool stallSumOk() const;
   bool noProgress() const { return noProgress_; }
   int iterations() const { return iterations_; }
   bool hasFinal() const { return hasFinal_; }

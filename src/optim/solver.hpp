@@ -46,6 +46,11 @@ struct SolverOptions {
   int stallIterations = 0;
   double stallRelativeDecrease = 1e-3;
   double stallConstraintTolerance = 1e-4;
+  /// When positive, the stall stop also needs the summed violation (sum |h| + sum max(0, g),
+  /// unscaled) at the iterate to be at most this: a max norm below
+  /// stallConstraintTolerance over many rows (a held object's relative pose over every slice
+  /// of a phase) can still sum to more than a caller's feasibility tolerance.
+  double stallViolationSum = 0;
   /// Give up, reporting local infeasibility ("violation stalled"), once the smallest
   /// constraint violation (inf_pr) of the last progressIterations iterations is above
   /// progressViolation and not below progressFactor times the smallest one before them. For

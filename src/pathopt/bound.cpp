@@ -99,6 +99,9 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
   r.level = pp.level();
   optim::SolverOptions so = o.solver;
   so.timeLimit = timeLimit;
+  // A stalled solve counts as converged only where the bound would be feasible.
+  if (so.stallIterations > 0 && so.stallViolationSum <= 0)
+    so.stallViolationSum = 0.5 * o.feasibilityTolerance;
   if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
   if (pp.level() == BoundLevel::kPath && o.pathBoundPush > 0) {
     // A warm start: Ipopt's default moves every start 1 % off its bounds (joint limits,

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/distance_hessian.hpp"
 #include "collision/signed_distance.hpp"
 #include "pathopt/features.hpp"
 
@@ -15,11 +16,18 @@ std::string pairName(const PathContext& ctx, int t, int a, int b, const char* wh
          std::to_string(t);
 }
 
-/// d(contact normal)/dq (3 x n) at the state, by central differences of the distance query
-/// over the 6 + 6 rigid-motion coordinates of the two frames, chained with their Jacobians.
-/// The geometry module gives the exact distance Jacobian but not the normal's; the normal
-/// is smooth for sphere-swept shapes, so a small step is accurate to ~1e-9.
-Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b) {
+/// d(contact normal)/dq (3 x n) at the state; `r` is frameDistance(s, a, b). In closed form
+/// from the witness features where the collision module has it (sphere, capsule and box
+/// cores, separated), else by central differences of the distance query over the 6 + 6
+/// rigid-motion coordinates of the two frames, chained with their Jacobians (the normal is
+/// smooth for sphere-swept shapes, so a small step is accurate to ~1e-9). The closed form
+/// costs no distance query, where the differences cost 24, and it is exact to rounding,
+/// which the numeric curvature of the impulse and push rows (differences of this Jacobian)
+/// needs: differences of differences with 1e-7 steps leave errors of about 1e-2.
+Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b,
+                               const collision::DistanceResult& r) {
+  Eigen::MatrixXd Jn;
+  if (collision::contactNormalJacobian(s, a, b, r, Jn)) return Jn;
   const auto& scene = s.scene();
   const geometry::Shape& sa = scene.frame(a).shape;
   const geometry::Shape& sb = scene.frame(b).shape;
@@ -244,7 +252,7 @@ void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   }
   const auto& sc = st(kc, x);
   const collision::DistanceResult r = collision::frameDistance(sc, x_, y_);
-  const Eigen::MatrixXd Jn = normalJacobian(sc, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(sc, x_, y_, r);
   const double lambda = x[variables()[extraCol(0)]];
   const Eigen::Vector3d R = my_ * dvy;
   const Eigen::Vector3d dir = R + lambda * r.normal;
@@ -314,7 +322,7 @@ void PushNormal::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v
                          Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& s = st(0, x);
   const collision::DistanceResult r = collision::frameDistance(s, x_, y_);
-  const Eigen::MatrixXd Jn = normalJacobian(s, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(s, x_, y_, r);
   const PushDirection d = pushDirection(s, support_, x[variables()[extraCol(0)]]);
   const Eigen::Vector3d& axis = inequality_ ? d.along : d.across;
   v[0] = r.normal.dot(axis) + offset_;

@@ -211,6 +211,68 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
   EXPECT_LE(normalsFailed, normals / 25) << normalsFailed << " of " << normals;
 }
 
+/// The contact normal's closed-form Jacobian (impulse and push rows) for every witness of
+/// sphere, capsule and box cores, against central differences of the normals of distance
+/// queries: vertex-vertex and vertex-face (where addNormalHessian agrees), and the edge
+/// witnesses that only the closed form of the flats covers.
+TEST(ContactNormalJacobian, MatchesDifferencedNormalsForEveryWitnessFeature) {
+  using geometry::Shape;
+  const std::vector<Shape> shapes = {Shape::sphere(0.05), Shape::capsule(0.2, 0.03),
+                                     Shape::ssBox(Eigen::Vector3d(0.3, 0.2, 0.1), 0.02),
+                                     Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.0)};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0, failed = 0, edges = 0, agreed = 0;
+  for (size_t ia = 0; ia < shapes.size(); ++ia)
+    for (size_t ib = 0; ib < shapes.size(); ++ib)
+      for (int trial = 0; trial < 25; ++trial) {
+        geometry::Scene sc;
+        geometry::Frame fa, fb;
+        fa.name = "a";
+        fa.shape = shapes[ia];
+        fb.name = "b";
+        fb.shape = shapes[ib];
+        fa.joint.type = fb.joint.type = geometry::JointType::kFree;
+        fa.joint.setUnlimited();
+        fb.joint.setUnlimited();
+        Eigen::VectorXd qa(7), qb(7);
+        qa << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
+        qb << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
+        const int a = sc.addFrame(fa, qa), b = sc.addFrame(fb, qb);
+        SceneState s(sc);
+        const collision::DistanceResult r = collision::frameDistance(s, a, b);
+        if (r.distance < 0.01) continue;
+        Eigen::MatrixXd Jn;
+        ASSERT_TRUE(collision::contactNormalJacobian(s, a, b, r, Jn)) << ia << " " << ib;
+        ASSERT_EQ(Jn.rows(), 3);
+        ASSERT_EQ(Jn.cols(), 14);
+        Eigen::MatrixXd F(3, 14);
+        SceneState t(sc);
+        for (int j = 0; j < 14; ++j) {
+          const double h = 1e-6;
+          Eigen::VectorXd qp = s.q(), qm = s.q();
+          qp[j] += h;
+          qm[j] -= h;
+          t.setQ(qp);
+          const Eigen::Vector3d np = collision::frameDistance(t, a, b).normal;
+          t.setQ(qm);
+          F.col(j) = (np - collision::frameDistance(t, a, b).normal) / (2 * h);
+        }
+        ++compared;
+        if (maxAbs(Jn - F) > 1e-5 * std::max(1.0, maxAbs(F))) ++failed;
+        Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jv;
+        if (collision::addNormalHessian(s, a, b, r, Eigen::Vector3d::UnitX(), 1.0, Hn, Jv)) {
+          if (maxAbs(Jv - Jn) < 1e-9 * std::max(1.0, maxAbs(Jn))) ++agreed;
+        } else {
+          ++edges;
+        }
+      }
+  EXPECT_GT(compared, 300);
+  EXPECT_LE(failed, compared / 50) << failed << " of " << compared;
+  EXPECT_GT(edges, 60) << edges << " of " << compared;
+  EXPECT_EQ(agreed, compared - edges);
+}
+
 TEST(DistanceHessian, FaceOnFaceUsesThePieceThroughTheWitness) {
   using geometry::Shape;
   geometry::Scene sc;
