@@ -101,11 +101,13 @@ std::string modeParent(const std::string& mode, const char* prefix) {
 
 }  // namespace
 
-double frameSignedDistance(const TrajectoryFrame& a, const Pose& pa, const TrajectoryFrame& b,
-                           const Pose& pb) {
+namespace {
+
+/// Closest points x (on a's core) and y (on b's core); false for unsupported shapes.
+bool closestCorePoints(const TrajectoryFrame& a, const Pose& pa, const TrajectoryFrame& b,
+                       const Pose& pb, Vector3d& xOut, Vector3d& yOut) {
   Core ca = coreOf(a), cb = coreOf(b);
-  if (ca.kind == Core::kUnsupported || cb.kind == Core::kUnsupported)
-    return std::numeric_limits<double>::infinity();
+  if (ca.kind == Core::kUnsupported || cb.kind == Core::kUnsupported) return false;
   // Alternating projections between the two convex cores converge to a closest pair when
   // they are disjoint and to a common point when they overlap.
   Vector3d x = pos(pa);
@@ -118,6 +120,17 @@ double frameSignedDistance(const TrajectoryFrame& a, const Pose& pa, const Traje
     y = yn;
     if (moved < 1e-10) break;
   }
+  xOut = x;
+  yOut = y;
+  return true;
+}
+
+}  // namespace
+
+double frameSignedDistance(const TrajectoryFrame& a, const Pose& pa, const TrajectoryFrame& b,
+                           const Pose& pb) {
+  Vector3d x, y;
+  if (!closestCorePoints(a, pa, b, pb, x, y)) return std::numeric_limits<double>::infinity();
   return (x - y).norm() - a.radius - b.radius;
 }
 
@@ -177,6 +190,8 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   CheckResult line{"push line", "m", 0, tol.line, 0, ""};
   CheckResult momentum{"impulse momentum", "kg m/s", 0, tol.momentum, 0, ""};
   CheckResult penetration{"interpenetration", "m", 0, tol.penetration, 0, ""};
+  CheckResult restitution{"impulse restitution", "m/s", 0, tol.restitution, 0, ""};
+  CheckResult direction{"impulse direction", "m/s", 0, tol.restitution, 0, ""};
 
   for (const auto& f : t.frames) {
     if (f.modes.empty()) continue;
@@ -270,6 +285,47 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     update(momentum, balance.norm(), im.a + "->" + im.b + " at slice " + std::to_string(s));
   }
 
+  // Newton's restitution bound (coefficient at most 1), as the path optimiser states it:
+  // n the normal at the exchange slice from the struck object B to the striker A, c the
+  // point of A's body at B's origin there, carried rigidly back one and two slices. The
+  // normal relative velocity the exchange adds (for a striker the robot moves, B's change
+  // only) is at most twice the closing speed before it.
+  for (const auto& im : impulses) {
+    auto ia = byName.find(im.a), ib = byName.find(im.b);
+    const int s = im.slice;
+    if (ia == byName.end() || ib == byName.end() || s < 2 || s >= t.slices) continue;
+    const TrajectoryFrame& A = *ia->second;
+    const TrajectoryFrame& B = *ib->second;
+    Vector3d xa, yb;
+    if (!closestCorePoints(A, A.poses[s], B, B.poses[s], xa, yb) || (xa - yb).norm() < 1e-6) continue;
+    const Vector3d n = (xa - yb).normalized();
+    const Vector3d l = rot(A.poses[s]).conjugate() * (pos(B.poses[s]) - pos(A.poses[s]));
+    auto carried = [&](int k) { return Vector3d(pos(A.poses[k]) + rot(A.poses[k]) * l); };
+    const Vector3d before = ((carried(s - 1) - carried(s - 2)) - (pos(B.poses[s - 1]) - pos(B.poses[s - 2]))) / dt;
+    const double closing = -before.dot(n);
+    auto dv = [&](const TrajectoryFrame& f) -> Vector3d {
+      return ((pos(f.poses[s]) - pos(f.poses[s - 1])) - (pos(f.poses[s - 1]) - pos(f.poses[s - 2]))) / dt;
+    };
+    const bool dynamicA = !A.modes.empty() && (A.modes[s - 1] == "free" || !modeParent(A.modes[s - 1], "slide:").empty());
+    const Vector3d change = (dynamicA ? dv(A) : Vector3d::Zero()) - dv(B);
+    const std::string where = im.a + "->" + im.b + " at slice " + std::to_string(s);
+    update(restitution, std::max(0.0, change.dot(n) - 2 * closing), where);
+    // The struck object's velocity change lies along -n (projected onto the plane it slides
+    // on): the impulse pushes it away from the striker.
+    Vector3d along = -n;
+    const std::string support = B.modes.empty() ? "" : modeParent(B.modes[s], "slide:");
+    if (!support.empty())
+      if (const Pose* ps = poseOf(support, s)) {
+        const Vector3d z = rot(*ps) * Vector3d::UnitZ();
+        along -= z * z.dot(along);
+      }
+    const Vector3d dvB = dv(B);
+    if (along.norm() > 1e-9 && dvB.norm() > 1e-9)
+      update(direction, (dvB - dvB.norm() * along.normalized()).norm(), where);
+    else
+      update(direction, 0.0, where);
+  }
+
   // Interpenetration between frames that are not grippers (their frames are grasp centres)
   // nor robot links (the path optimiser's collision terms cover them, with its exclusions),
   // not in a commanded contact at that slice, and not overlapping by design (already at the
@@ -298,7 +354,8 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     }
   }
 
-  std::vector<CheckResult> out{flight, rigidP, rigidR, planar, slideAcc, line, momentum, penetration};
+  std::vector<CheckResult> out{flight,    rigidP,      rigidR,     planar, slideAcc,
+                               line,      momentum,    restitution, direction, penetration};
 
   const int last = t.slices - 1;
   for (const auto& gl : t.goal) {

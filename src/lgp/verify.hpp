@@ -2,7 +2,8 @@
 /// @file
 /// Physics checks of a trajectory file, from the file alone (`corvid verify`): free flight
 /// follows gravity, stable relations stay rigid, slides stay planar at constant velocity,
-/// pushes stay on a straight line, impulse exchanges conserve momentum, objects do not
+/// pushes stay on a straight line, impulse exchanges conserve momentum and gain no energy
+/// (the contact closes before and separates no faster after), objects do not
 /// interpenetrate, and the goal holds at the last slice.
 
 #include <string>
@@ -19,6 +20,9 @@ struct VerifyTolerances {
   double planar = 2e-3;        ///< m, height change over a slide or push on its support
   double line = 1e-2;          ///< m, distance of a pushed object from its straight line
   double momentum = 5e-2;      ///< kg m/s, momentum balance of an impulse exchange
+  /// m/s, excess of the normal separation speed after an exchange over the closing speed
+  /// before it (restitution above 1; an impulse without closing speed)
+  double restitution = 2e-2;
   double penetration = 1e-2;   ///< m, deepest tolerated interpenetration
   double goal = 1e-2;          ///< m, contact gap / support margin of an `on` goal
 };

@@ -328,6 +328,54 @@ class Impulse : public PathTerm {
   bool momentum_;
 };
 
+/// The flying striker's velocity change along the normal z of the plane the struck object
+/// slides on: z . (m_X dv_X - lambda n) = 0 (kg m/s). Impulse balances momentum only in that
+/// plane when the struck object slides (the support takes the rest of its impulse); the
+/// striker has no support, so without this row its rebound across the plane was free
+/// (RSS'18 p5: a thrown box gained 5 m/s upwards from a 0.17 kg m/s impulse).
+class StrikerRebound : public PathTerm {
+ public:
+  StrikerRebound(PathContext& ctx, ImpulseWindow window, int striker, int struck, int lambdaVar,
+                 double massX, int slideSupport);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  ImpulseWindow w_;
+  int x_, y_, support_;
+  double mx_;
+};
+
+/// Newton's restitution bound on an impulse exchange (P3, exchange at slice t over the
+/// window t-2, t-1, t), coefficient at most 1: with n the contact normal at t (from the
+/// struck object Y to the striker X), c the point of X's body that is at Y's origin at t
+/// (l = R_X(t)^T (p_Y(t) - o_X(t)), carried rigidly to t-1 and t-2), the closing speed
+/// before the exchange v = -[(c(t-1) - c(t-2)) - (p_Y(t-1) - p_Y(t-2))] . n / dt and the
+/// exchanged impulse lambda (kg m/s),
+///   lambda (|P_Y n|^2 / m_Y + |P_X n|^2 / m_X) - 2 v <= 0   (m/s),
+/// P the projection onto the plane an object slides on (identity in flight), 1/m_X = 0 for
+/// a striker the robot moves. The left term is the change of the normal relative velocity
+/// that the impulse makes, so the bound says the contact separates after the exchange no
+/// faster than it closed before it (no energy gained), and there is no impulse unless the
+/// contact closes. The exchange rows alone let a striker pass through a struck object
+/// within one slice and push it from the far side (RSS'18 p6's sliding hook), or graze
+/// the top of a ball at zero closing speed while a large impulse along a nearly vertical
+/// normal kicks it sideways (p5's held box).
+class ImpulseApproach : public PathTerm {
+ public:
+  /// inverseMass*: 1/m of the bodies (0 for a striker the robot moves); support*: the
+  /// frame whose x-y plane the object slides on after the exchange, -1 in flight.
+  ImpulseApproach(PathContext& ctx, int t, int striker, int struck, int lambdaVar,
+                  double inverseMassX, int supportX, double inverseMassY, int supportY);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int x_, y_;
+  double dt_, invMx_, invMy_;
+  int supX_, supY_;
+};
+
 /// The direction of a straight-line push: the unit vector at angle theta (an extra decision
 /// variable of the push step, radians) in the x-y plane of the support, and its normal in
 /// that plane. Evaluated with the support's rotation at one slice (a support may move).

@@ -292,6 +292,108 @@ void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   }
 }
 
+StrikerRebound::StrikerRebound(PathContext& ctx, ImpulseWindow window, int striker, int struck,
+                               int lambdaVar, double massX, int slideSupport)
+    : PathTerm(pairName(ctx, window.slices[window.contact], striker, struck, "rebound"), "impulse",
+               ctx, window.slices, 1, {lambdaVar}),
+      w_(std::move(window)), x_(striker), y_(struck), support_(slideSupport), mx_(massX) {
+  for (size_t k = 0; k < w_.slices.size(); ++k)
+    if (w_.cx[k] != 0) declareFrame(static_cast<int>(k), striker);
+  declareFrame(w_.contact, striker);
+  declareFrame(w_.contact, struck);
+  declareFrame(w_.contact, slideSupport);
+  declareExtra(0);
+}
+
+void StrikerRebound::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                             Eigen::Ref<Eigen::MatrixXd> J) const {
+  const int n = static_cast<int>(w_.slices.size());
+  const int kc = w_.contact;
+  const auto& sc = st(kc, x);
+  const Eigen::Vector3d z = sc.rotation(support_).col(2);
+  Eigen::Vector3d dvx = w_.constX;
+  for (int k = 0; k < n; ++k) {
+    if (w_.cx[k] == 0) continue;
+    const auto& s = st(k, x);
+    dvx += w_.cx[k] * s.position(x_);
+    Eigen::MatrixXd Jx;
+    s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx);
+    addBlock(J, 0, k, mx_ * w_.cx[k] * z.transpose() * Jx);
+  }
+  const collision::DistanceResult r = collision::frameDistance(sc, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(sc, x_, y_, r);
+  const double lambda = x[variables()[extraCol(0)]];
+  const Eigen::Vector3d u = mx_ * dvx - lambda * r.normal;
+  v[0] = z.dot(u);
+  Eigen::MatrixXd Jz;
+  sc.jacobianVector(support_, Eigen::Vector3d::UnitZ(), Jz);
+  addBlock(J, 0, kc, -lambda * z.transpose() * Jn + u.transpose() * Jz);
+  J(0, extraCol(0)) -= z.dot(r.normal);
+}
+
+ImpulseApproach::ImpulseApproach(PathContext& ctx, int t, int striker, int struck, int lambdaVar,
+                                 double inverseMassX, int supportX, double inverseMassY,
+                                 int supportY)
+    : PathTerm(pairName(ctx, t, striker, struck, "restitution"), "impulse", ctx, {t - 2, t - 1, t},
+               1, {lambdaVar}),
+      x_(striker), y_(struck), dt_(ctx.time(t) - ctx.time(t - 1)), invMx_(inverseMassX),
+      invMy_(inverseMassY), supX_(supportX), supY_(supportY) {
+  for (int k = 0; k < 3; ++k) {
+    declareFrame(k, striker);
+    declareFrame(k, struck);
+  }
+  if (supportX >= 0) declareFrame(2, supportX);
+  if (supportY >= 0) declareFrame(2, supportY);
+  declareExtra(0);
+}
+
+void ImpulseApproach::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                              Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const auto& s2 = st(2, x);
+  const collision::DistanceResult r = collision::frameDistance(s2, x_, y_);
+  const Eigen::MatrixXd Jn = normalJacobian(s2, x_, y_, r);
+  const Eigen::Vector3d& n = r.normal;
+  Eigen::MatrixXd Jl;
+  const Eigen::Vector3d l = s2.relativePosition(x_, y_, &Jl);
+  const Eigen::Vector3d c0 = s0.pose(x_).pos + s0.rotation(x_) * l;
+  const Eigen::Vector3d c1 = s1.pose(x_).pos + s1.rotation(x_) * l;
+  const Eigen::Vector3d d = (c1 - c0) - (s1.position(y_) - s0.position(y_));
+  const double lambda = x[variables()[extraCol(0)]];
+  // k = sum over the bodies of |P n|^2 / m, with |P n|^2 = 1 - (n . z)^2 on a support of
+  // normal z; dk/dq at the contact slice through n and z.
+  double k = 0;
+  Eigen::MatrixXd dk = Eigen::MatrixXd::Zero(1, Jn.cols()), Jz;
+  auto body = [&](double invM, int support) {
+    if (invM == 0) return;
+    if (support < 0) {
+      k += invM;
+      return;
+    }
+    const Eigen::Vector3d z = s2.rotation(support).col(2);
+    const double nz = n.dot(z);
+    k += invM * (1 - nz * nz);
+    s2.jacobianVector(support, Eigen::Vector3d::UnitZ(), Jz);
+    dk -= 2 * invM * nz * (z.transpose() * Jn + n.transpose() * Jz);
+  };
+  body(invMx_, supX_);
+  body(invMy_, supY_);
+  const double w = 2 / dt_;
+  v[0] = lambda * k + w * d.dot(n);
+  Eigen::MatrixXd Jc0, Jc1, Jy0, Jy1;
+  s0.jacobianWorldPoint(x_, c0, Jc0);
+  s1.jacobianWorldPoint(x_, c1, Jc1);
+  s0.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy0);
+  s1.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy1);
+  addBlock(J, 0, 0, -w * n.transpose() * (Jc0 - Jy0));
+  addBlock(J, 0, 1, w * n.transpose() * (Jc1 - Jy1));
+  addBlock(J, 0, 2,
+           w * (d.transpose() * Jn + n.transpose() * (s1.rotation(x_) - s0.rotation(x_)) * Jl) +
+               lambda * dk);
+  J(0, extraCol(0)) += k;
+}
+
 PushDirection pushDirection(const geometry::SceneState& s, int support, double theta) {
   const double c = std::cos(theta), sn = std::sin(theta);
   const Eigen::Vector3d alongLocal(c, sn, 0), acrossLocal(-sn, c, 0);

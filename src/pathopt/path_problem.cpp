@@ -436,6 +436,21 @@ void PathProblem::Impl::addEffectTerms() {
                                                     dynamic ? bodyMass(t, a) : 0.0, bodyMass(t, b),
                                                     dynamic, support),
                 TermKind::kEquality);
+            // P3 only, as the bounds below it are relaxations: the rebound of a flying striker
+            // off a sliding object, and the restitution bound (P3 has every striker's
+            // velocity before the exchange, P2 only a flight's).
+            if (isP3()) {
+              if (dynamic && support >= 0 && mx.kind != ModeKind::kSlide && mxa.kind != ModeKind::kSlide)
+                add(std::make_shared<internal::StrikerRebound>(*ctx, *window, a, b, lambda,
+                                                               bodyMass(t, a), support),
+                    TermKind::kEquality);
+              const int ts = window->slices[window->contact];
+              const int supportX = dynamic && mx.kind == ModeKind::kSlide ? mx.parent : -1;
+              add(std::make_shared<internal::ImpulseApproach>(
+                      *ctx, ts, a, b, lambda, dynamic ? 1.0 / bodyMass(t, a) : 0.0, supportX,
+                      1.0 / bodyMass(t, b), support),
+                  TermKind::kInequality);
+            }
             break;
           }
           default: break;

@@ -160,6 +160,58 @@ TEST(Verify, ImpulseExchangeMomentum) {
   EXPECT_EQ(find(checks, "impulse momentum").count, 0);
 }
 
+/// A flying stick (mass 0.5, 1 m/s along +x) strikes a resting ball (0.25) at slice 3 and
+/// leaves at vStick; the ball leaves at vBall.
+Trajectory strike(double vStick, double vBall, const std::string& strikerMode = "free") {
+  Trajectory t;
+  t.dt = 0.1;
+  t.slices = 5;
+  t.gravity = {0, 0, 0};
+  TrajectoryFrame stick{"stick", "ssBox", {0.4, 0.04, 0.04, 0.01}, 0.01, 0.5, {}, "object", {}, {}};
+  TrajectoryFrame ball{"redBall", "sphere", {0.06}, 0.03, 0.25, {}, "object", {}, {}};
+  const double xs[5] = {0.0, 0.1, 0.2, 0.2 + 0.1 * vStick, 0.2 + 0.2 * vStick};
+  const double xb[5] = {0.4, 0.4, 0.4, 0.4 + 0.1 * vBall, 0.4 + 0.2 * vBall};
+  for (int s = 0; s < 5; ++s) {
+    stick.poses.push_back({xs[s], 0, 1, 1, 0, 0, 0});
+    ball.poses.push_back({xb[s] + 0.03, 0, 1, 1, 0, 0, 0});
+    stick.modes.push_back(strikerMode);
+    ball.modes.push_back(s < 3 ? "stable:table" : "free");
+  }
+  t.frames = {stick, ball};
+  t.skeleton.push_back({"hit", {"stick", "redBall"}, 3,
+                        {ModeEffect{Predicate::kTouch, {"stick", "redBall"}, false},
+                         ModeEffect{Predicate::kImpulse, {"stick", "redBall"}, false},
+                         ModeEffect{Predicate::kDynFree, {"redBall"}, true}}});
+  return t;
+}
+
+TEST(Verify, ImpulseExchangeGainsNoEnergyAndPushesAlongTheNormal) {
+  // Elastic: the stick goes on at 1/3 m/s, the ball leaves at 4/3 (momentum and energy kept):
+  // the contact separates at exactly the closing speed, 1 m/s.
+  auto checks = verifyTrajectory(strike(1.0 / 3, 4.0 / 3), VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse restitution").count, 1);
+  EXPECT_LT(find(checks, "impulse restitution").worst, 1e-9);
+  EXPECT_LT(find(checks, "impulse direction").worst, 1e-9);
+  EXPECT_LT(find(checks, "impulse momentum").worst, 1e-9);
+  // The stick stops and the ball leaves at 2 m/s: momentum kept, energy doubled (separating
+  // at 2 m/s after closing at 1).
+  checks = verifyTrajectory(strike(0.0, 2.0), VerifyTolerances{});
+  EXPECT_LT(find(checks, "impulse momentum").worst, 1e-9);
+  EXPECT_NEAR(find(checks, "impulse restitution").worst, 1.0, 1e-9);
+  EXPECT_FALSE(find(checks, "impulse restitution").ok());
+  // A held stick (the robot absorbs the reaction) that draws back and takes the ball with
+  // it: the impulse pulls. Momentum is not checked for a held striker; the direction is.
+  checks = verifyTrajectory(strike(-2.0, -1.0, "stable:gripperR"), VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 0);
+  EXPECT_NEAR(find(checks, "impulse direction").worst, 2.0, 1e-9);
+  EXPECT_FALSE(find(checks, "impulse direction").ok());
+  // No closing speed, yet an impulse: the stick stood still at the ball.
+  Trajectory still = strike(0.0, 0.5, "stable:gripperR");
+  for (int s = 0; s < 3; ++s) still.frames[0].poses[s][0] = 0.2;
+  checks = verifyTrajectory(still, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse restitution").worst, 0.5, 1e-9);
+}
+
 TEST(Verify, SignedDistanceClosedForms) {
   TrajectoryFrame a{"a", "sphere", {0.1}, 0.05, 0, {}, "object", {}, {}};
   TrajectoryFrame box{"b", "ssBox", {0.4, 0.2, 0.1, 0.02}, 0.02, 0, {}, "object", {}, {}};

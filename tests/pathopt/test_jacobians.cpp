@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -95,10 +97,17 @@ TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
   for (const Case& c : cases()) {
     const Scene scene = armScene(c.spec);
     PathProblem pp(scene, c.skeleton, BoundLevel::kPath, o);
-    for (size_t i = 0; i < pp.problem().terms().size(); ++i) groups.insert(pp.termGroup(i));
+    for (size_t i = 0; i < pp.problem().terms().size(); ++i) {
+      groups.insert(pp.termGroup(i));
+      // The impulse group's rows: the exchange, its restitution bound (P3 only) and a flying
+      // striker's rebound off a sliding object.
+      const std::string name = pp.problem().terms()[i].term->name();
+      for (const char* row : {"restitution:", "rebound:"})
+        if (name.rfind(row, 0) == 0) groups.insert(std::string(row, std::strlen(row) - 1));
+    }
   }
   for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
-                        "inside", "above", "collision", "push"})
+                        "restitution", "rebound", "inside", "above", "collision", "push"})
     EXPECT_TRUE(groups.count(g)) << g;
 }
 
