@@ -19,7 +19,8 @@ int run(int argc, char** argv) {
   ArgParser args("corvid verify",
                  "Re-checks a trajectory.json written by `corvid solve`: free flight follows "
                  "gravity, stable relations stay rigid, slides stay planar, pushes straight, "
-                 "impulse exchanges conserve momentum, no interpenetration, the goal holds at "
+                 "impulse exchanges conserve momentum, gain no energy and push along the "
+                 "contact normal, no interpenetration, the goal holds at "
                  "the end. Prints the worst residual of each check; exit 0 when all pass, 1 "
                  "otherwise.");
   args.positional("trajectory", &file, "trajectory.json to check");
@@ -29,6 +30,10 @@ int run(int argc, char** argv) {
   args.option("tol-planar", &tol.planar, "m: height change on a support per slice", 0, 1);
   args.option("tol-line", &tol.line, "m: distance of a push from its straight line", 0, 1);
   args.option("tol-momentum", &tol.momentum, "kg m/s: impulse momentum balance", 0, 1e3);
+  args.option("tol-restitution", &tol.restitution,
+              "m/s: separation after an impulse beyond its closing speed, and the struck "
+              "object's velocity change off the contact normal",
+              0, 1e3);
   args.option("tol-penetration", &tol.penetration, "m: deepest interpenetration", 0, 1);
   args.option("tol-goal", &tol.goal, "m: gap and margin of an `on` goal", 0, 1);
   args.flag("quiet", &quiet, "print only failing checks");

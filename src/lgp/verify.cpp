@@ -278,8 +278,21 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     std::string support = modesB.empty() ? "" : modeParent(modesB[s], "slide:");
     if (!support.empty()) {
       if (const Pose* ps = poseOf(support, s)) {
-        Vector3d n = rot(*ps) * Vector3d::UnitZ();
-        balance -= n * n.dot(balance);
+        const Vector3d z = rot(*ps) * Vector3d::UnitZ();
+        balance -= z * z.dot(balance);
+        // A flying striker has no support: across the plane its change is its share of the
+        // impulse, lambda n . z, with lambda from the struck object's change in the plane.
+        Vector3d xa, yb;
+        if (modesA[s - 1] == "free" &&
+            closestCorePoints(*ia->second, ia->second->poses[s], *ib->second, ib->second->poses[s], xa, yb) &&
+            (xa - yb).norm() > 1e-6) {
+          const Vector3d n = (xa - yb).normalized();
+          const Vector3d pn = n - z * z.dot(n);
+          if (pn.squaredNorm() > 1e-12) {
+            const double lambda = -bodyMass(*ib->second) * dv(*ib->second).dot(pn) / pn.squaredNorm();
+            balance += z * (z.dot(bodyMass(*ia->second) * dv(*ia->second)) - lambda * n.dot(z));
+          }
+        }
       }
     }
     update(momentum, balance.norm(), im.a + "->" + im.b + " at slice " + std::to_string(s));

@@ -212,6 +212,25 @@ TEST(Verify, ImpulseExchangeGainsNoEnergyAndPushesAlongTheNormal) {
   EXPECT_NEAR(find(checks, "impulse restitution").worst, 0.5, 1e-9);
 }
 
+TEST(Verify, AFlyingStrikerOfASlidingObjectReboundsOnlyByItsShareOfTheImpulse) {
+  // The ball slides on the table after the hit: momentum balances in the table plane, and
+  // across it the flying stick changes by lambda n.z / m, zero for this horizontal normal.
+  Trajectory t = strike(1.0 / 3, 4.0 / 3);
+  TrajectoryFrame table{"table", "ssBox", {2, 2, 0.04, 0.01}, 0.01, 0, {}, "fixed", {}, {}};
+  for (int s = 0; s < t.slices; ++s) table.poses.push_back({0, 0, 0.95, 1, 0, 0, 0});
+  t.frames.push_back(table);
+  for (int s = 3; s < t.slices; ++s) t.frames[1].modes[s] = "slide:table";
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 1);
+  EXPECT_LT(find(checks, "impulse momentum").worst, 1e-9);
+  // The stick came down at 1 m/s and leaves level: 0.5 kg m/s upwards that no impulse
+  // along this normal gave it.
+  t.frames[0].poses[0][2] += 0.2;
+  t.frames[0].poses[1][2] += 0.1;
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-6);
+}
+
 TEST(Verify, SignedDistanceClosedForms) {
   TrajectoryFrame a{"a", "sphere", {0.1}, 0.05, 0, {}, "object", {}, {}};
   TrajectoryFrame box{"b", "ssBox", {0.4, 0.2, 0.1, 0.02}, 0.02, 0, {}, "object", {}, {}};
