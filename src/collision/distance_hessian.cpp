@@ -34,22 +34,37 @@ bool featureDirections(const geometry::Shape& sh, const Eigen::Matrix3d& R,
   }
 }
 
+/// The witness of separated cores in closed form: the core points carrying the witness,
+/// their distance and the directions of the features that hold them (featureDirections).
+struct Witness {
+  Eigen::Vector3d ca, cb;
+  double rho = 0;
+  std::vector<Eigen::Vector3d> da, db;
+};
+
+/// False for overlapping or touching cores and for cores featureDirections does not cover.
+bool witnessOf(const geometry::SceneState& s, int a, int b, const DistanceResult& r, Witness& w) {
+  if (r.coresOverlap) return false;
+  const geometry::Shape& sa = s.scene().frame(a).shape;
+  const geometry::Shape& sb = s.scene().frame(b).shape;
+  w.ca = r.pointA + sa.radius * r.normal;
+  w.cb = r.pointB - sb.radius * r.normal;
+  w.rho = (w.ca - w.cb).norm();
+  return w.rho > 1e-9 && featureDirections(sa, s.rotation(a), s.pose(a).pos, w.ca, w.da) &&
+         featureDirections(sb, s.rotation(b), s.pose(b).pos, w.cb, w.db);
+}
+
 }  // namespace
 
 WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
                                const DistanceResult& r, double w, Eigen::Ref<Eigen::MatrixXd> H,
                                bool addPiece) {
-  if (r.coresOverlap) return WitnessCase::kUnsupported;
-  const geometry::Shape& sa = s.scene().frame(a).shape;
-  const geometry::Shape& sb = s.scene().frame(b).shape;
+  Witness wt;
+  if (!witnessOf(s, a, b, r, wt)) return WitnessCase::kUnsupported;
   const Eigen::Vector3d& n = r.normal;
-  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
-  const double rho = (ca - cb).norm();
-  if (!(rho > 1e-9)) return WitnessCase::kUnsupported;
-  std::vector<Eigen::Vector3d> da, db;
-  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
-      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
-    return WitnessCase::kUnsupported;
+  const Eigen::Vector3d &ca = wt.ca, &cb = wt.cb;
+  const double rho = wt.rho;
+  std::vector<Eigen::Vector3d> &da = wt.da, &db = wt.db;
 
   WitnessCase kase = WitnessCase::kExact;
   auto assemble = [&](Eigen::MatrixXd& M) {
@@ -106,17 +121,12 @@ WitnessCase addDistanceHessian(const geometry::SceneState& s, int a, int b,
 bool addNormalHessian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
                       const Eigen::Vector3d& mu, double w, Eigen::Ref<Eigen::MatrixXd> H,
                       Eigen::MatrixXd& Jn) {
-  if (r.coresOverlap) return false;
-  const geometry::Shape& sa = s.scene().frame(a).shape;
-  const geometry::Shape& sb = s.scene().frame(b).shape;
+  Witness wt;
+  if (!witnessOf(s, a, b, r, wt)) return false;
   const Eigen::Vector3d& n = r.normal;
-  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
-  const double rho = (ca - cb).norm();
-  if (!(rho > 1e-9)) return false;
-  std::vector<Eigen::Vector3d> da, db;
-  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
-      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
-    return false;
+  const Eigen::Vector3d &ca = wt.ca, &cb = wt.cb;
+  const double rho = wt.rho;
+  std::vector<Eigen::Vector3d> &da = wt.da, &db = wt.db;
   if (da.empty() && db.empty()) {
     Eigen::MatrixXd Ja, Jb;
     s.jacobianWorldPoint(a, ca, Ja);
@@ -144,17 +154,10 @@ bool addNormalHessian(const geometry::SceneState& s, int a, int b, const Distanc
 
 bool contactNormalJacobian(const geometry::SceneState& s, int a, int b, const DistanceResult& r,
                            Eigen::MatrixXd& Jn) {
-  if (r.coresOverlap) return false;
-  const geometry::Shape& sa = s.scene().frame(a).shape;
-  const geometry::Shape& sb = s.scene().frame(b).shape;
+  Witness wt;
+  if (!witnessOf(s, a, b, r, wt)) return false;
   const Eigen::Vector3d& n = r.normal;
-  const Eigen::Vector3d ca = r.pointA + sa.radius * n, cb = r.pointB - sb.radius * n;
-  const double rho = (ca - cb).norm();
-  if (!(rho > 1e-9)) return false;
-  std::vector<Eigen::Vector3d> da, db;
-  if (!featureDirections(sa, s.rotation(a), s.pose(a).pos, ca, da) ||
-      !featureDirections(sb, s.rotation(b), s.pose(b).pos, cb, db))
-    return false;
+  std::vector<Eigen::Vector3d> &da = wt.da, &db = wt.db;
   auto columns = [&]() { return static_cast<int>(da.size() + db.size()); };
   auto assemble = [&](Eigen::Matrix3Xd& M) {
     M.resize(3, columns());
@@ -172,17 +175,17 @@ bool contactNormalJacobian(const geometry::SceneState& s, int a, int b, const Di
     assemble(M);
   }
   Eigen::MatrixXd Ja, Jb;
-  s.jacobianWorldPoint(a, ca, Ja);
-  s.jacobianWorldPoint(b, cb, Jb);
+  s.jacobianWorldPoint(a, wt.ca, Ja);
+  s.jacobianWorldPoint(b, wt.cb, Jb);
   const Eigen::Matrix3d nn = n * n.transpose();
   if (M.cols() == 0) {
-    Jn = (Eigen::Matrix3d::Identity() - nn) * (Ja - Jb) / rho;
+    Jn = (Eigen::Matrix3d::Identity() - nn) * (Ja - Jb) / wt.rho;
     return true;
   }
   const Eigen::MatrixXd MtM = M.transpose() * M;
   const Eigen::Matrix3d P =
       Eigen::Matrix3d::Identity() - M * MtM.ldlt().solve(M.transpose()) - nn;
-  Jn = P * (Ja - Jb) / rho;
+  Jn = P * (Ja - Jb) / wt.rho;
   Eigen::MatrixXd G(M.cols(), s.scene().numQ()), Je;
   int k = 0;
   for (const auto& e : da) {

@@ -114,52 +114,6 @@ TEST(Verify, SinkingIntoTheBucketFailsPenetrationAndGoalMiss) {
   EXPECT_FALSE(find(checks, "goal (on blueBall bucket)").ok());
 }
 
-TEST(Verify, ImpulseExchangeMomentum) {
-  // A flying stick of mass 0.5 moving at 1 m/s stops; a ball of mass 0.25 leaves at 2 m/s.
-  // As in the path optimiser, the exchange at slice s is the velocity change into s:
-  // (p_s - p_{s-1}) - (p_{s-1} - p_{s-2}).
-  Trajectory t;
-  t.dt = 0.1;
-  t.slices = 5;
-  t.gravity = {0, 0, 0};
-  TrajectoryFrame stick{"stick", "ssBox", {0.4, 0.04, 0.04, 0.01}, 0.01, 0.5, {}, "object", {}, {}};
-  TrajectoryFrame ball{"redBall", "sphere", {0.06}, 0.03, 0.25, {}, "object", {}, {}};
-  double xs[5] = {0.0, 0.1, 0.2, 0.2, 0.2};
-  double xb[5] = {0.4, 0.4, 0.4, 0.6, 0.8};
-  for (int s = 0; s < 5; ++s) {
-    stick.poses.push_back({xs[s], 0, 1, 1, 0, 0, 0});
-    ball.poses.push_back({xb[s] + 0.03, 0, 1, 1, 0, 0, 0});
-    stick.modes.push_back("free");
-    ball.modes.push_back(s < 3 ? "stable:table" : "free");
-  }
-  t.frames = {stick, ball};
-  t.skeleton.push_back({"hit", {"stick", "redBall"}, 3,
-                        {ModeEffect{Predicate::kTouch, {"stick", "redBall"}, false},
-                         ModeEffect{Predicate::kImpulse, {"stick", "redBall"}, false},
-                         ModeEffect{Predicate::kDynFree, {"redBall"}, true}}});
-  auto checks = verifyTrajectory(t, VerifyTolerances{});
-  EXPECT_EQ(find(checks, "impulse momentum").count, 1);
-  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
-  t.frames[1].mass = 0.5;
-  checks = verifyTrajectory(t, VerifyTolerances{});
-  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-9);
-  // A part rigidly fixed to the striker (a hook's tip) adds its mass to the striker's.
-  t.frames[1].mass = 0.25;
-  t.frames[0].mass = 0.4;
-  TrajectoryFrame tip{"stickTip", "ssBox", {0.2, 0.04, 0.04, 0.01}, 0.01, 0.1, {}, "object", {}, {}};
-  for (int s = 0; s < 5; ++s) {
-    tip.poses.push_back({xs[s] + 0.5, 0.2, 1, 1, 0, 0, 0});
-    tip.modes.push_back("stable:stick");
-  }
-  t.frames.push_back(tip);
-  checks = verifyTrajectory(t, VerifyTolerances{});
-  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
-  // A held striker is moved by the robot, which absorbs the reaction: no balance to check.
-  for (auto& m : t.frames[0].modes) m = "stable:gripperR";
-  checks = verifyTrajectory(t, VerifyTolerances{});
-  EXPECT_EQ(find(checks, "impulse momentum").count, 0);
-}
-
 /// A flying stick (mass 0.5, 1 m/s along +x) strikes a resting ball (0.25) at slice 3 and
 /// leaves at vStick; the ball leaves at vBall.
 Trajectory strike(double vStick, double vBall, const std::string& strikerMode = "free") {
@@ -183,6 +137,34 @@ Trajectory strike(double vStick, double vBall, const std::string& strikerMode = 
                          ModeEffect{Predicate::kImpulse, {"stick", "redBall"}, false},
                          ModeEffect{Predicate::kDynFree, {"redBall"}, true}}});
   return t;
+}
+
+TEST(Verify, ImpulseExchangeMomentum) {
+  // A flying stick of mass 0.5 moving at 1 m/s stops; a ball of mass 0.25 leaves at 2 m/s.
+  // As in the path optimiser, the exchange at slice s is the velocity change into s:
+  // (p_s - p_{s-1}) - (p_{s-1} - p_{s-2}).
+  Trajectory t = strike(0.0, 2.0);
+  auto checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 1);
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
+  t.frames[1].mass = 0.5;
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-9);
+  // A part rigidly fixed to the striker (a hook's tip) adds its mass to the striker's.
+  t.frames[1].mass = 0.25;
+  t.frames[0].mass = 0.4;
+  TrajectoryFrame tip{"stickTip", "ssBox", {0.2, 0.04, 0.04, 0.01}, 0.01, 0.1, {}, "object", {}, {}};
+  for (int s = 0; s < 5; ++s) {
+    tip.poses.push_back({t.frames[0].poses[s][0] + 0.5, 0.2, 1, 1, 0, 0, 0});
+    tip.modes.push_back("stable:stick");
+  }
+  t.frames.push_back(tip);
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.0, 1e-12);
+  // A held striker is moved by the robot, which absorbs the reaction: no balance to check.
+  for (auto& m : t.frames[0].modes) m = "stable:gripperR";
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse momentum").count, 0);
 }
 
 TEST(Verify, ImpulseExchangeGainsNoEnergyAndPushesAlongTheNormal) {

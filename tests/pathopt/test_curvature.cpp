@@ -142,12 +142,39 @@ TEST(KinematicsHessian, MatchesDifferencedJacobiansThroughRevolutePlanarAndFreeJ
   EXPECT_EQ(checked, 4 * 5 * 4);
 }
 
+/// A sphere, a capsule and two boxes (rounded and sharp): every kind of witness feature.
+std::vector<geometry::Shape> witnessShapes() {
+  using geometry::Shape;
+  return {Shape::sphere(0.05), Shape::capsule(0.2, 0.03),
+          Shape::ssBox(Eigen::Vector3d(0.3, 0.2, 0.1), 0.02),
+          Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.0)};
+}
+
+/// Frames "a" (0) and "b" (1) with the two shapes, on free joints from the world at random
+/// poses within 0.4 m of the origin (quaternion entries of random norm).
+geometry::Scene randomPair(const geometry::Shape& sa, const geometry::Shape& sb, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  geometry::Scene sc;
+  geometry::Frame fa, fb;
+  fa.name = "a";
+  fa.shape = sa;
+  fb.name = "b";
+  fb.shape = sb;
+  fa.joint.type = fb.joint.type = geometry::JointType::kFree;
+  fa.joint.setUnlimited();
+  fb.joint.setUnlimited();
+  Eigen::VectorXd qa(7), qb(7);
+  qa << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
+  qb << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
+  sc.addFrame(fa, qa);
+  sc.addFrame(fb, qb);
+  return sc;
+}
+
 /// Two shapes on free joints from the world at random poses, or touching.
 TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature) {
   using geometry::Shape;
-  const std::vector<Shape> shapes = {Shape::sphere(0.05), Shape::capsule(0.2, 0.03),
-                                     Shape::ssBox(Eigen::Vector3d(0.3, 0.2, 0.1), 0.02),
-                                     Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.0)};
+  const std::vector<Shape> shapes = witnessShapes();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::map<collision::WitnessCase, int> cases;
@@ -155,19 +182,8 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
   for (size_t ia = 0; ia < shapes.size(); ++ia)
     for (size_t ib = 0; ib < shapes.size(); ++ib)
       for (int trial = 0; trial < 25; ++trial) {
-        geometry::Scene sc;
-        geometry::Frame fa, fb;
-        fa.name = "a";
-        fa.shape = shapes[ia];
-        fb.name = "b";
-        fb.shape = shapes[ib];
-        fa.joint.type = fb.joint.type = geometry::JointType::kFree;
-        fa.joint.setUnlimited();
-        fb.joint.setUnlimited();
-        Eigen::VectorXd qa(7), qb(7);
-        qa << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
-        qb << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
-        const int a = sc.addFrame(fa, qa), b = sc.addFrame(fb, qb);
+        const geometry::Scene sc = randomPair(shapes[ia], shapes[ib], rng);
+        const int a = 0, b = 1;
         SceneState s(sc);
         const collision::DistanceResult r = collision::frameDistance(s, a, b);
         if (r.distance < 0.01) continue;
@@ -217,31 +233,17 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
 /// witnesses that only the closed form of the flats covers.
 TEST(ContactNormalJacobian, MatchesDifferencedNormalsForEveryWitnessFeature) {
   using geometry::Shape;
-  const std::vector<Shape> shapes = {Shape::sphere(0.05), Shape::capsule(0.2, 0.03),
-                                     Shape::ssBox(Eigen::Vector3d(0.3, 0.2, 0.1), 0.02),
-                                     Shape::ssBox(Eigen::Vector3d(0.1, 0.1, 0.1), 0.0)};
+  const std::vector<Shape> shapes = witnessShapes();
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
   int compared = 0, failed = 0, edges = 0, agreed = 0;
   for (size_t ia = 0; ia < shapes.size(); ++ia)
     for (size_t ib = 0; ib < shapes.size(); ++ib)
       for (int trial = 0; trial < 25; ++trial) {
-        geometry::Scene sc;
-        geometry::Frame fa, fb;
-        fa.name = "a";
-        fa.shape = shapes[ia];
-        fb.name = "b";
-        fb.shape = shapes[ib];
-        fa.joint.type = fb.joint.type = geometry::JointType::kFree;
-        fa.joint.setUnlimited();
-        fb.joint.setUnlimited();
-        Eigen::VectorXd qa(7), qb(7);
-        qa << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
-        qb << 0.4 * u(rng), 0.4 * u(rng), 0.4 * u(rng), u(rng), u(rng), u(rng), u(rng);
-        const int a = sc.addFrame(fa, qa), b = sc.addFrame(fb, qb);
-        SceneState s(sc);
+        const geometry::Scene sc = randomPair(shapes[ia], shapes[ib], rng);
+        const int a = 0, b = 1;
+        const SceneState s(sc);
         const collision::DistanceResult r = collision::frameDistance(s, a, b);
-        if (r.distance < 0.01) continue;
+        if (!(r.distance >= 0.01)) continue;  // separated by at least 1 cm
         Eigen::MatrixXd Jn;
         ASSERT_TRUE(collision::contactNormalJacobian(s, a, b, r, Jn)) << ia << " " << ib;
         ASSERT_EQ(Jn.rows(), 3);
