@@ -31,8 +31,8 @@ double maxAbs(const Eigen::MatrixXd& M) { return M.size() ? M.cwiseAbs().maxCoef
 /// free joint under the box (a chain of two free joints) and the tray on a planar joint on
 /// the table.
 geometry::Scene twoArmWithJoints(Eigen::VectorXd& q) {
-  const geometry::Scene base =
-      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const geometry::Scene base = io::loadScene(std::string(CORVID_SOURCE_DIR) +
+                                             "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
   auto sw = [](const char* frame, const char* parent, geometry::JointType type) {
     geometry::KinematicSwitch k;
     k.frame = frame;
@@ -152,7 +152,8 @@ std::vector<geometry::Shape> witnessShapes() {
 
 /// Frames "a" (0) and "b" (1) with the two shapes, on free joints from the world at random
 /// poses within 0.4 m of the origin (quaternion entries of random norm).
-geometry::Scene randomPair(const geometry::Shape& sa, const geometry::Shape& sb, std::mt19937& rng) {
+geometry::Scene randomPair(const geometry::Shape& sa, const geometry::Shape& sb,
+                           std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
   geometry::Scene sc;
   geometry::Frame fa, fb;
@@ -171,53 +172,63 @@ geometry::Scene randomPair(const geometry::Shape& sa, const geometry::Shape& sb,
   return sc;
 }
 
-/// Two shapes on free joints from the world at random poses, or touching.
-TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature) {
-  using geometry::Shape;
-  const std::vector<Shape> shapes = witnessShapes();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::map<collision::WitnessCase, int> cases;
-  int compared = 0, failed = 0, normals = 0, normalsFailed = 0;
+/// Calls f(ia, ib, scene, state, distance) for 25 random poses of every ordered pair of
+/// witnessShapes() whose shapes are at least 1 cm apart (frames a = 0, b = 1).
+template <class F>
+void forSeparatedPairs(unsigned seed, F f) {
+  const std::vector<geometry::Shape> shapes = witnessShapes();
+  std::mt19937 rng(seed);
   for (size_t ia = 0; ia < shapes.size(); ++ia)
     for (size_t ib = 0; ib < shapes.size(); ++ib)
       for (int trial = 0; trial < 25; ++trial) {
         const geometry::Scene sc = randomPair(shapes[ia], shapes[ib], rng);
-        const int a = 0, b = 1;
-        SceneState s(sc);
-        const collision::DistanceResult r = collision::frameDistance(s, a, b);
-        if (r.distance < 0.01) continue;
-        Eigen::MatrixXd H = Eigen::MatrixXd::Zero(14, 14);
-        const collision::WitnessCase kase = collision::addDistanceHessian(s, a, b, r, 1.0, H);
-        ++cases[kase];
-        if (kase != collision::WitnessCase::kExact) continue;
-        const Eigen::MatrixXd F =
-            differenced(sc, s.q(), Eigen::VectorXd::Ones(1), [&](const SceneState& t) {
-              Eigen::MatrixXd J;
-              collision::distanceJacobian(t, a, b, collision::frameDistance(t, a, b), J);
-              return J;
-            });
-        ++compared;
-        if (maxAbs(H - F) > 1e-4 * std::max(1.0, maxAbs(F))) ++failed;
-        // The contact normal where it has a closed form (vertex-vertex, vertex-face).
-        const Eigen::Vector3d mu(u(rng), u(rng), u(rng));
-        Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jn;
-        if (!collision::addNormalHessian(s, a, b, r, mu, 1.0, Hn, Jn)) continue;
-        ++normals;
-        const Eigen::MatrixXd Fj = differenced(sc, s.q(), Eigen::Vector3d::UnitX(), [&](const SceneState& t) {
-          return Eigen::MatrixXd(collision::frameDistance(t, a, b).normal);
-        });
-        const Eigen::MatrixXd Fn = differenced(sc, s.q(), mu, [&](const SceneState& t) {
-          Eigen::MatrixXd H0 = Eigen::MatrixXd::Zero(14, 14), J;
-          if (!collision::addNormalHessian(t, a, b, collision::frameDistance(t, a, b), mu, 1.0, H0, J))
-            J.setConstant(3, 14, 1e9);
+        const SceneState s(sc);
+        const collision::DistanceResult r = collision::frameDistance(s, 0, 1);
+        if (r.distance >= 0.01) f(ia, ib, sc, s, r);
+      }
+}
+
+/// Two shapes on free joints from the world at random poses, or touching.
+TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::map<collision::WitnessCase, int> cases;
+  int compared = 0, failed = 0, normals = 0, normalsFailed = 0;
+  forSeparatedPairs(12, [&](size_t, size_t, const geometry::Scene& sc, const SceneState& s,
+                            const collision::DistanceResult& r) {
+    const int a = 0, b = 1;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(14, 14);
+    const collision::WitnessCase kase = collision::addDistanceHessian(s, a, b, r, 1.0, H);
+    ++cases[kase];
+    if (kase != collision::WitnessCase::kExact) return;
+    const Eigen::MatrixXd F =
+        differenced(sc, s.q(), Eigen::VectorXd::Ones(1), [&](const SceneState& t) {
+          Eigen::MatrixXd J;
+          collision::distanceJacobian(t, a, b, collision::frameDistance(t, a, b), J);
           return J;
         });
-        Eigen::MatrixXd Jn1 = Eigen::MatrixXd::Zero(1, 14);
-        Jn1.row(0) = Fj.row(0);  // d n_x / dq, differenced
-        const bool jOk = maxAbs(Jn.row(0) - Jn1) < 1e-5 * std::max(1.0, maxAbs(Jn1));
-        if (!jOk || maxAbs(Hn - Fn) > 1e-4 * std::max(1.0, maxAbs(Fn))) ++normalsFailed;
-      }
+    ++compared;
+    if (maxAbs(H - F) > 1e-4 * std::max(1.0, maxAbs(F))) ++failed;
+    // The contact normal where it has a closed form (vertex-vertex, vertex-face).
+    const Eigen::Vector3d mu(u(rng), u(rng), u(rng));
+    Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jn;
+    if (!collision::addNormalHessian(s, a, b, r, mu, 1.0, Hn, Jn)) return;
+    ++normals;
+    const Eigen::MatrixXd Fj =
+        differenced(sc, s.q(), Eigen::Vector3d::UnitX(), [&](const SceneState& t) {
+          return Eigen::MatrixXd(collision::frameDistance(t, a, b).normal);
+        });
+    const Eigen::MatrixXd Fn = differenced(sc, s.q(), mu, [&](const SceneState& t) {
+      Eigen::MatrixXd H0 = Eigen::MatrixXd::Zero(14, 14), J;
+      if (!collision::addNormalHessian(t, a, b, collision::frameDistance(t, a, b), mu, 1.0, H0, J))
+        J.setConstant(3, 14, 1e9);
+      return J;
+    });
+    Eigen::MatrixXd Jn1 = Eigen::MatrixXd::Zero(1, 14);
+    Jn1.row(0) = Fj.row(0);  // d n_x / dq, differenced
+    const bool jOk = maxAbs(Jn.row(0) - Jn1) < 1e-5 * std::max(1.0, maxAbs(Jn1));
+    if (!jOk || maxAbs(Hn - Fn) > 1e-4 * std::max(1.0, maxAbs(Fn))) ++normalsFailed;
+  });
   // Random poses give vertex-face, edge-edge, vertex-edge and vertex-vertex witnesses;
   // a difference step that crosses a feature boundary may fail (rarely).
   EXPECT_GT(compared, 200);
@@ -232,43 +243,35 @@ TEST(DistanceHessian, MatchesDifferencedDistanceJacobiansForEveryWitnessFeature)
 /// queries: vertex-vertex and vertex-face (where addNormalHessian agrees), and the edge
 /// witnesses that only the closed form of the flats covers.
 TEST(ContactNormalJacobian, MatchesDifferencedNormalsForEveryWitnessFeature) {
-  using geometry::Shape;
-  const std::vector<Shape> shapes = witnessShapes();
-  std::mt19937 rng(5);
   int compared = 0, failed = 0, edges = 0, agreed = 0;
-  for (size_t ia = 0; ia < shapes.size(); ++ia)
-    for (size_t ib = 0; ib < shapes.size(); ++ib)
-      for (int trial = 0; trial < 25; ++trial) {
-        const geometry::Scene sc = randomPair(shapes[ia], shapes[ib], rng);
-        const int a = 0, b = 1;
-        const SceneState s(sc);
-        const collision::DistanceResult r = collision::frameDistance(s, a, b);
-        if (!(r.distance >= 0.01)) continue;  // separated by at least 1 cm
-        Eigen::MatrixXd Jn;
-        ASSERT_TRUE(collision::contactNormalJacobian(s, a, b, r, Jn)) << ia << " " << ib;
-        ASSERT_EQ(Jn.rows(), 3);
-        ASSERT_EQ(Jn.cols(), 14);
-        Eigen::MatrixXd F(3, 14);
-        SceneState t(sc);
-        for (int j = 0; j < 14; ++j) {
-          const double h = 1e-6;
-          Eigen::VectorXd qp = s.q(), qm = s.q();
-          qp[j] += h;
-          qm[j] -= h;
-          t.setQ(qp);
-          const Eigen::Vector3d np = collision::frameDistance(t, a, b).normal;
-          t.setQ(qm);
-          F.col(j) = (np - collision::frameDistance(t, a, b).normal) / (2 * h);
-        }
-        ++compared;
-        if (maxAbs(Jn - F) > 1e-5 * std::max(1.0, maxAbs(F))) ++failed;
-        Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jv;
-        if (collision::addNormalHessian(s, a, b, r, Eigen::Vector3d::UnitX(), 1.0, Hn, Jv)) {
-          if (maxAbs(Jv - Jn) < 1e-9 * std::max(1.0, maxAbs(Jn))) ++agreed;
-        } else {
-          ++edges;
-        }
-      }
+  forSeparatedPairs(5, [&](size_t ia, size_t ib, const geometry::Scene& sc, const SceneState& s,
+                           const collision::DistanceResult& r) {
+    const int a = 0, b = 1;
+    Eigen::MatrixXd Jn;
+    ASSERT_TRUE(collision::contactNormalJacobian(s, a, b, r, Jn)) << ia << " " << ib;
+    ASSERT_EQ(Jn.rows(), 3);
+    ASSERT_EQ(Jn.cols(), 14);
+    Eigen::MatrixXd F(3, 14);
+    SceneState t(sc);
+    for (int j = 0; j < 14; ++j) {
+      const double h = 1e-6;
+      Eigen::VectorXd qp = s.q(), qm = s.q();
+      qp[j] += h;
+      qm[j] -= h;
+      t.setQ(qp);
+      const Eigen::Vector3d np = collision::frameDistance(t, a, b).normal;
+      t.setQ(qm);
+      F.col(j) = (np - collision::frameDistance(t, a, b).normal) / (2 * h);
+    }
+    ++compared;
+    if (maxAbs(Jn - F) > 1e-5 * std::max(1.0, maxAbs(F))) ++failed;
+    Eigen::MatrixXd Hn = Eigen::MatrixXd::Zero(14, 14), Jv;
+    if (collision::addNormalHessian(s, a, b, r, Eigen::Vector3d::UnitX(), 1.0, Hn, Jv)) {
+      if (maxAbs(Jv - Jn) < 1e-9 * std::max(1.0, maxAbs(Jn))) ++agreed;
+    } else {
+      ++edges;
+    }
+  });
   EXPECT_GT(compared, 300);
   EXPECT_LE(failed, compared / 50) << failed << " of " << compared;
   EXPECT_GT(edges, 60) << edges << " of " << compared;
@@ -307,8 +310,11 @@ struct ProgramCase {
   Skeleton skeleton;
 };
 
-SkeletonStep push(const std::string& pusher, const std::string& object, const std::string& support) {
-  return {"push", {pusher, object, support}, {effect(Predicate::kPush, {pusher, object, support}, true)}};
+SkeletonStep push(const std::string& pusher, const std::string& object,
+                  const std::string& support) {
+  return {"push",
+          {pusher, object, support},
+          {effect(Predicate::kPush, {pusher, object, support}, true)}};
 }
 
 std::vector<ProgramCase> programCases() {
@@ -317,26 +323,38 @@ std::vector<ProgramCase> programCases() {
   const SceneSpec two = with({&SceneSpec::secondBall});
   const SceneSpec throwSpec = with({&SceneSpec::target});
   const SceneSpec slideGoal = with({&SceneSpec::secondBall, &SceneSpec::goalBlock});
-  out.push_back({"arm graspPlace", armScene(tray), {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}});
-  out.push_back({"arm throwLand", armScene(throwSpec),
-                 {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}});
-  out.push_back({"arm hitSlideLand", armScene(slideGoal),
-                 {{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"), land("ball2", "goal")}}});
-  out.push_back({"arm push", armScene(two), {{grasp("gripper", "ball"), push("ball", "ball2", "table")}}});
+  out.push_back({"arm graspPlace",
+                 armScene(tray),
+                 {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}});
+  out.push_back(
+      {"arm throwLand",
+       armScene(throwSpec),
+       {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}});
+  out.push_back(
+      {"arm hitSlideLand",
+       armScene(slideGoal),
+       {{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"), land("ball2", "goal")}}});
+  out.push_back(
+      {"arm push", armScene(two), {{grasp("gripper", "ball"), push("ball", "ball2", "table")}}});
   out.push_back({"two-arm graspPlace",
-                 io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml"),
+                 io::loadScene(std::string(CORVID_SOURCE_DIR) +
+                               "/tests/pathopt/scenes/two_arm_grasp_place.yaml"),
                  {{grasp("gripperR", "box"), place("gripperR", "box", "tray")}}});
   const char* balls[] = {"redBall", "redBall", "redBall", "blueBall", "blueBall", "redBall"};
   const char* sticks[] = {"stick", "stick", "stick1", "stick", "box", "stick"};
   for (int p = 1; p <= 6; ++p) {
-    const std::string dir = std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p" + std::to_string(p);
+    const std::string dir =
+        std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p" + std::to_string(p);
     const geometry::Scene sc = io::loadScene(dir + "/scene.yaml");
     const std::string ball = balls[p - 1], stick = sticks[p - 1];
-    out.push_back({"p" + std::to_string(p) + " graspPlace", sc,
+    out.push_back({"p" + std::to_string(p) + " graspPlace",
+                   sc,
                    {{grasp("gripperR", stick), place("gripperR", stick, "table")}}});
-    out.push_back({"p" + std::to_string(p) + " throw", sc,
+    out.push_back({"p" + std::to_string(p) + " throw",
+                   sc,
                    {{grasp("gripperL", ball), throwStep("gripperL", ball), land(ball, "table")}}});
-    out.push_back({"p" + std::to_string(p) + " hit", sc,
+    out.push_back({"p" + std::to_string(p) + " hit",
+                   sc,
                    {{grasp("gripperR", stick), hit(stick, ball), land(ball, "table")}}});
   }
   return out;
@@ -439,16 +457,20 @@ TEST(FeatureCurvature, ExactCurvatureMatchesDifferencedJacobiansAtRandomAndSolve
   EXPECT_EQ(built, static_cast<int>(programCases().size()));
   EXPECT_EQ(tally.failures, 0);
   // Every feature with an exact form was compared (a tally of zero would make this vacuous).
-  for (const char* kind : {"quatNorm", "relHold", "posHold", "rotHold", "zeroAcc", "gravity", "slide",
-                           "touch", "collision", "inside", "above", "pushLine", "pushForward"})
+  for (const char* kind :
+       {"quatNorm", "relHold", "posHold", "rotHold", "zeroAcc", "gravity", "slide", "touch",
+        "collision", "inside", "above", "pushLine", "pushForward"})
     EXPECT_GT(tally.exact[kind], 0) << kind;
   // Impulse and push-normal rows are exact where the contact normal is (vertex-vertex or
   // vertex-face witnesses) and differenced elsewhere.
-  for (const char* kind : {"impulse", "pushAlign", "pushSide"}) EXPECT_GT(tally.exact[kind], 0) << kind;
+  for (const char* kind : {"impulse", "pushAlign", "pushSide"})
+    EXPECT_GT(tally.exact[kind], 0) << kind;
   std::string summary;
   for (const auto& [k, n] : tally.exact)
-    summary += k + " " + std::to_string(n) + " (kinked " + std::to_string(tally.skippedKinked[k]) + "), ";
-  for (const auto& [k, n] : tally.numericOnly) summary += k + " numeric " + std::to_string(n) + ", ";
+    summary +=
+        k + " " + std::to_string(n) + " (kinked " + std::to_string(tally.skippedKinked[k]) + "), ";
+  for (const auto& [k, n] : tally.numericOnly)
+    summary += k + " numeric " + std::to_string(n) + ", ";
   RecordProperty("tally", summary);
   std::cout << "[ curvature ] " << summary << "\n";
 }
@@ -457,8 +479,8 @@ TEST(FeatureCurvature, ExactCurvatureMatchesDifferencedJacobiansAtRandomAndSolve
 // period 8 (a full step that breaks the box-corner contact, small steps back) until the
 // iteration limit; the long-cycle damping breaks that cycle.
 TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
-  const geometry::Scene scene =
-      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const geometry::Scene scene = io::loadScene(std::string(CORVID_SOURCE_DIR) +
+                                              "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
   const Skeleton sk{{grasp("gripperR", "box"), place("gripperR", "box", "tray")}};
   PathOptions o;
   o.analyticCurvature = true;
