@@ -74,8 +74,8 @@ int run(int argc, char** argv) {
   bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
-  bool longCycleDamping = false, smoothPath = false;
-  std::string curvature = "differences";
+  bool noLongCycleDamping = false, smoothPath = false;
+  std::string curvature = "exact";
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
                  "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
@@ -135,8 +135,9 @@ int run(int argc, char** argv) {
               "everywhere, or exact second derivatives where the feature has them "
               "(docs/pathopt.md)",
               {"differences", "exact"});
-  args.flag("long-cycle-damping", &longCycleDamping,
-            "damp cycles longer than two steps too (optim::SolverOptions::longCycleDamping)");
+  args.flag("no-long-cycle-damping", &noLongCycleDamping,
+            "damp two-step cycles only, not longer ones (optim::SolverOptions::"
+            "longCycleDamping, on by default)");
   args.flag("smooth-path", &smoothPath,
             "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
@@ -211,7 +212,7 @@ int run(int argc, char** argv) {
   po.collisionAvoidance = !noCollisions;
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
-  po.solver.longCycleDamping = longCycleDamping;
+  po.solver.longCycleDamping = !noLongCycleDamping;
   if (smoothPath) {
     po.collisionVertexRows = true;
     po.pathToRest = true;

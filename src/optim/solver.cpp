@@ -49,6 +49,8 @@ std::string SolverOptions::validate() const {
   if (printLevel < 0 || printLevel > 12) out << "printLevel must be in 0..12. ";
   if (linearSolver.empty()) out << "linearSolver must be named. ";
   if (mumpsMemoryPercent < 0) out << "mumpsMemoryPercent must be >= 0. ";
+  if (mumpsPivotOrder < 0 || mumpsPivotOrder > 7 || mumpsPivotOrder == 1)
+    out << "mumpsPivotOrder must be 0 or 2..7. ";
   for (const auto& [name, value] : ipoptOptions)
     if (name.empty()) out << "ipoptOptions has an option without a name. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
@@ -211,8 +213,10 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   o.SetNumericValue("mu_init", options.muInit);
   o.SetStringValue("mu_strategy", options.adaptiveMu ? "adaptive" : "monotone");
   o.SetStringValue("linear_solver", options.linearSolver);
-  if (options.linearSolver == "mumps")
+  if (options.linearSolver == "mumps") {
     o.SetIntegerValue("mumps_mem_percent", options.mumpsMemoryPercent);
+    o.SetIntegerValue("mumps_pivot_order", options.mumpsPivotOrder);
+  }
   o.SetStringValue("hessian_approximation",
                    options.hessian == HessianMode::kGaussNewton ? "exact" : "limited-memory");
   if (options.warmStart && warm) {

@@ -79,6 +79,11 @@ struct SolverOptions {
   /// default 1000 makes every factorisation allocate and touch ten times the memory it
   /// needs; Ipopt raises the value by itself when MUMPS runs short).
   int mumpsMemoryPercent = 5;
+  /// MUMPS fill-reducing ordering (Ipopt's mumps_pivot_order: 0 AMD, 2 AMF, 3 SCOTCH,
+  /// 4 PORD, 5 METIS, 6 QAMD, 7 automatic, which picks METIS on our path problems). AMD:
+  /// the KKT systems of time-discretised paths are banded, and AMD's fronts on them cost
+  /// about a fifth less factorisation time than METIS' (docs/pathopt.md, session 9).
+  int mumpsPivotOrder = 0;
   /// Further Ipopt options by name and value, applied after all of the above (so they win).
   /// Values are converted to the option's registered type (string, integer or number); an
   /// unknown name or a malformed value makes solve() return kInvalidProblem.

@@ -90,7 +90,9 @@ struct PathOptions {
   double timeLimit = 10.0;
   /// Ipopt settings (the time limit above overrides solver.timeLimit). Defaults here:
   /// adaptive barrier update (fewer iterations on the physics scenes), the damping of
-  /// two-cycles (P3 at 40 slices per phase: 51 instead of 89 iterations) and the stall stop
+  /// two-cycles (P3 at 40 slices per phase: 51 instead of 89 iterations) and of longer ones
+  /// (with the exact curvature, the benchmark's P3 at 20 slices per phase cycles with
+  /// period 8 without it: 300 iterations, infeasible; 60 with it) and the stall stop
   /// (15 iterations within 1e-4 violation and 1e-4 relative cost change: with the
   /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum).
   optim::SolverOptions solver = defaultSolverOptions();
@@ -99,6 +101,7 @@ struct PathOptions {
     optim::SolverOptions s;
     s.adaptiveMu = true;
     s.cycleDamping = true;
+    s.longCycleDamping = true;
     s.stallIterations = 15;
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;
@@ -116,10 +119,11 @@ struct PathOptions {
   /// (kinematic features, distances with unique witness features, impulse and push normals
   /// at vertex-vertex or vertex-face contacts; see docs/pathopt.md) and the finite
   /// differences only elsewhere: 30-50 % less time per iteration, the same iterates to about
-  /// 1e-5, but on the benchmark's P3 at 20 slices per phase (and two physics tests) the
-  /// solve then lands in a cycle that the differences happen to escape, so it is off by
-  /// default for now. false: finite differences everywhere.
-  bool analyticCurvature = false;
+  /// 1e-5. false: finite differences everywhere. On by default since session 9: over the
+  /// eight puzzles (two seeds, 60 s) 47 verified solutions against 36 with the differences;
+  /// on the benchmark's P3 at 20 slices per phase it needs the long-cycle damping (on by
+  /// default) to leave a cycle of period 8 (docs/pathopt.md, "Session 9").
+  bool analyticCurvature = true;
   /// P1 and P2: when a solve ends infeasible, solve again from up to this many perturbed
   /// starts (robot joints moved by N(0, restartNoise^2) rad, clipped to their limits; one
   /// generator seeded from `seed`), time permitting. Local solvers stop at infeasible

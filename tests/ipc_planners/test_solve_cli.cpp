@@ -164,17 +164,18 @@ TEST_F(SolveCli, BadPlannerSpecsAreUsageErrors) {
 }
 
 // The Hessian and P3 flags reach the bound solves and the summary: with exact curvature,
-// long-cycle damping and the smooth P3 options the grasp-place path converges in about 24
-// iterations (the default settings cycle for 149: BM_P3_GraspPlace/20, docs/pathopt.md).
+// long-cycle damping (both default since session 9) and the smooth P3 options the
+// grasp-place path converges in about 24 iterations (the defaults alone take 60:
+// BM_P3_GraspPlace/20, docs/pathopt.md).
 TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   auto o = solve("box-on-tray", "mbts",
                  {"--skeleton", "(grasp gripperR box) (place gripperR box tray)", "--curvature",
-                  "exact", "--long-cycle-damping", "--smooth-path"});
+                  "exact", "--smooth-path"});
   ASSERT_TRUE(o.exited);
   ASSERT_EQ(o.exitCode, 0) << err();
-  const json s = summary();
+  json s = summary();
   EXPECT_EQ(s["settings"]["curvature"], "exact");
-  EXPECT_EQ(s["settings"]["long-cycle-damping"], "true");
+  EXPECT_EQ(s["settings"]["no-long-cycle-damping"], "false");
   EXPECT_EQ(s["settings"]["smooth-path"], "true");
   ASSERT_EQ(s["solutions"].size(), 1u);
   int paths = 0;
@@ -184,6 +185,15 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
       EXPECT_LT(e["iterations"].get<int>(), 60) << e.dump();
     }
   EXPECT_EQ(paths, 1);
+  // The settings before session 9 (differences everywhere, two-cycle damping only) still
+  // solve it.
+  o = solve("box-on-tray", "mbts", {"--curvature", "differences", "--no-long-cycle-damping"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  s = summary();
+  EXPECT_EQ(s["settings"]["curvature"], "differences");
+  EXPECT_EQ(s["settings"]["no-long-cycle-damping"], "true");
+  EXPECT_EQ(s["solutions"].size(), 1u);
   o = solve("box-on-tray", "mbts", {"--curvature", "newton"});
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.exitCode, 2) << err();

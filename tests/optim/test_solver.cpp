@@ -235,6 +235,9 @@ TEST(Solver, InvalidOptionsAreRejectedWithReason) {
   SolverResult r = solve(rosenbrock(), Eigen::Vector2d(0, 0), o);
   EXPECT_EQ(r.status, SolverStatus::kInvalidProblem);
   EXPECT_EQ(SolverOptions{}.validate(), "");
+  SolverOptions order;
+  order.mumpsPivotOrder = 1;  // reserved in MUMPS (user-given ordering)
+  EXPECT_NE(order.validate().find("mumpsPivotOrder"), std::string::npos);
 }
 
 TEST(Solver, WarmStartFromSolutionNeedsFewIterations) {

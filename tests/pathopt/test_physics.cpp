@@ -185,7 +185,8 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
       // past the end; without it the gripper still moves at 0.18 m/s at the last slice), and
       // Ipopt neither cycles where the lifted box sits face on face with the table (corner
       // rows) nor leaves the P2 start (bound push): 35 iterations with the P2 it solves
-      // first, 160 without.
+      // first, 71 without (the long-cycle damping breaks that cycle; 160 with the
+      // differenced curvature and two-cycle damping only, the defaults before session 9).
       const std::size_t T = r.slices.size();
       const double endSpeed =
           (r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt;
@@ -194,7 +195,7 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
         EXPECT_LT(r.iterations, 50) << r.briefReport();
       } else {
         EXPECT_GT(endSpeed, 0.1);
-        EXPECT_GT(r.iterations, 100) << r.briefReport();
+        EXPECT_GT(r.iterations, 60) << r.briefReport();
       }
     }
   }

@@ -1,14 +1,20 @@
 // Bound solve times on the two-arm robot: grasp a box with the right gripper, place it on a
 // tray (tests/pathopt/scenes/two_arm_grasp_place.yaml). Targets (issue 4): P1 < 5 ms,
 // P2 < 30 ms, P3 at 20 slices per phase < 300 ms, P3 growing about linearly with the slices
-// per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost; the
-// _LBFGS, _GaussNewton and _Analytic variants compare the Hessian choices (default:
-// Gauss-Newton plus the constraint curvature by differences; _Analytic takes it exactly
-// where the feature has an exact form; _GaussNewton leaves it out, which is the fallback;
-// _Long and _AnalyticLong add the long-cycle damping of optim::SolverOptions),
-// _Ompl starts P3 from the OMPL initialisation, _Undamped switches the two-cycle damping off,
-// _Smooth turns on the smooth P3 options (corner rows, the rest term, the warm-start bound
-// push; off by default because they lose puzzle solutions, docs/pathopt.md).
+// per phase (40 over 10 at most 6x). Counters record feasibility, iterations and cost.
+// Variants against the defaults (Gauss-Newton Hessian of the costs plus the constraint
+// curvature, exact where the feature has it and by differences elsewhere, two- and
+// long-cycle damping; docs/pathopt.md):
+//   _LBFGS              limited-memory quasi-Newton instead;
+//   _GaussNewton        no constraint curvature (the fallback Hessian);
+//   _Differences        the curvature by finite differences everywhere, two-cycle damping
+//                       only (the defaults before session 9);
+//   _DifferencesLong    the same with the long-cycle damping;
+//   _ShortCycles        the defaults without the long-cycle damping;
+//   _Smooth             the smooth P3 options on top (corner rows, the rest term, the
+//                       warm-start bound push; off by default because they lose puzzle
+//                       solutions); _SmoothDifferences the same on _Differences;
+//   _Ompl               P3 from the OMPL initialisation; _Undamped no cycle damping at all.
 
 #include <benchmark/benchmark.h>
 
@@ -33,31 +39,43 @@ const corvid::geometry::Scene& scene() {
 
 Skeleton graspPlace() {
   Skeleton sk;
-  sk.steps.push_back({"grasp", {"gripperR", "box"},
+  sk.steps.push_back({"grasp",
+                      {"gripperR", "box"},
                       {{Predicate::kInside, {"gripperR", "box"}, false},
                        {Predicate::kStaFree, {"gripperR", "box"}, true}}});
-  sk.steps.push_back({"place", {"gripperR", "box", "tray"},
-                      {{Predicate::kAbove, {"box", "tray"}, false},
-                       {Predicate::kStaOn, {"tray", "box"}, true}}});
+  sk.steps.push_back(
+      {"place",
+       {"gripperR", "box", "tray"},
+       {{Predicate::kAbove, {"box", "tray"}, false}, {Predicate::kStaOn, {"tray", "box"}, true}}});
   return sk;
 }
 
-enum class Variant { kDefault, kLbfgs, kGaussNewton, kAnalytic, kAnalyticLong, kLong, kOmpl, kUndamped, kSmooth, kSmoothExact };
+enum class Variant {
+  kDefault,
+  kLbfgs,
+  kGaussNewton,
+  kDifferences,
+  kDifferencesLong,
+  kShortCycles,
+  kSmooth,
+  kSmoothDifferences,
+  kOmpl,
+  kUndamped
+};
 
 PathOptions options(Variant v, int slices) {
   PathOptions o;
   o.slicesPerPhase = slices;
   if (v == Variant::kLbfgs) o.solver.hessian = corvid::optim::HessianMode::kLimitedMemory;
   if (v == Variant::kGaussNewton) o.numericCurvature = false;
-  if (v == Variant::kAnalytic || v == Variant::kAnalyticLong) o.analyticCurvature = true;
-  if (v == Variant::kAnalyticLong || v == Variant::kLong) o.solver.longCycleDamping = true;
+  if (v == Variant::kDifferences || v == Variant::kDifferencesLong ||
+      v == Variant::kSmoothDifferences)
+    o.analyticCurvature = false;
+  if (v == Variant::kDifferences || v == Variant::kShortCycles || v == Variant::kSmoothDifferences)
+    o.solver.longCycleDamping = false;
   if (v == Variant::kOmpl) o.omplInit = true;
   if (v == Variant::kUndamped) o.solver.cycleDamping = false;
-  if (v == Variant::kSmoothExact) {
-    o.analyticCurvature = true;
-    o.solver.longCycleDamping = true;
-  }
-  if (v == Variant::kSmooth || v == Variant::kSmoothExact) {
+  if (v == Variant::kSmooth || v == Variant::kSmoothDifferences) {
     o.collisionVertexRows = true;
     o.pathToRest = true;
     o.pathBoundPush = 1e-4;
@@ -88,87 +106,53 @@ void run(benchmark::State& state, BoundLevel level, Variant v, int slices) {
   state.counters["violation"] = r.equalityViolation + r.inequalityViolation;
 }
 
-void BM_P1_GraspPlace(benchmark::State& s) { run(s, BoundLevel::kPose, Variant::kDefault, 20); }
-void BM_P2_GraspPlace(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kDefault, 20); }
-void BM_P3_GraspPlace(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kDefault, static_cast<int>(s.range(0)));
-}
-void BM_P1_GraspPlace_LBFGS(benchmark::State& s) { run(s, BoundLevel::kPose, Variant::kLbfgs, 20); }
-void BM_P2_GraspPlace_LBFGS(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kLbfgs, 20); }
-void BM_P3_GraspPlace_LBFGS(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kLbfgs, static_cast<int>(s.range(0)));
-}
-void BM_P1_GraspPlace_GaussNewton(benchmark::State& s) {
-  run(s, BoundLevel::kPose, Variant::kGaussNewton, 20);
-}
-void BM_P2_GraspPlace_GaussNewton(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kGaussNewton, 20);
-}
-void BM_P3_GraspPlace_GaussNewton(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kGaussNewton, static_cast<int>(s.range(0)));
-}
-void BM_P1_GraspPlace_Analytic(benchmark::State& s) {
-  run(s, BoundLevel::kPose, Variant::kAnalytic, 20);
-}
-void BM_P2_GraspPlace_Analytic(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kAnalytic, 20);
-}
-void BM_P3_GraspPlace_Analytic(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kAnalytic, static_cast<int>(s.range(0)));
-}
-void BM_P1_GraspPlace_AnalyticLong(benchmark::State& s) {
-  run(s, BoundLevel::kPose, Variant::kAnalyticLong, 20);
-}
-void BM_P2_GraspPlace_AnalyticLong(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kAnalyticLong, 20);
-}
-void BM_P3_GraspPlace_AnalyticLong(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kAnalyticLong, static_cast<int>(s.range(0)));
-}
-void BM_P2_GraspPlace_Long(benchmark::State& s) { run(s, BoundLevel::kSequence, Variant::kLong, 20); }
-void BM_P3_GraspPlace_Long(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kLong, static_cast<int>(s.range(0)));
-}
+// One benchmark per bound level of a variant: P1 and P2 at 20 slices per phase (which only
+// P2's keyframe times depend on), P3 at the slices per phase of the argument.
+#define CORVID_GRASP_PLACE(Suffix, V)                                   \
+  [[maybe_unused]] void BM_P1_GraspPlace##Suffix(benchmark::State& s) { \
+    run(s, BoundLevel::kPose, V, 20);                                   \
+  }                                                                     \
+  [[maybe_unused]] void BM_P2_GraspPlace##Suffix(benchmark::State& s) { \
+    run(s, BoundLevel::kSequence, V, 20);                               \
+  }                                                                     \
+  [[maybe_unused]] void BM_P3_GraspPlace##Suffix(benchmark::State& s) { \
+    run(s, BoundLevel::kPath, V, static_cast<int>(s.range(0)));         \
+  }
 
-void BM_P3_GraspPlace_Ompl(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kOmpl, static_cast<int>(s.range(0)));
-}
-void BM_P2_GraspPlace_Undamped(benchmark::State& s) {
-  run(s, BoundLevel::kSequence, Variant::kUndamped, 20);
-}
-void BM_P3_GraspPlace_Undamped(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kUndamped, static_cast<int>(s.range(0)));
-}
+CORVID_GRASP_PLACE(, Variant::kDefault)
+CORVID_GRASP_PLACE(_LBFGS, Variant::kLbfgs)
+CORVID_GRASP_PLACE(_GaussNewton, Variant::kGaussNewton)
+CORVID_GRASP_PLACE(_Differences, Variant::kDifferences)
+CORVID_GRASP_PLACE(_DifferencesLong, Variant::kDifferencesLong)
+CORVID_GRASP_PLACE(_ShortCycles, Variant::kShortCycles)
+CORVID_GRASP_PLACE(_Smooth, Variant::kSmooth)
+CORVID_GRASP_PLACE(_SmoothDifferences, Variant::kSmoothDifferences)
+CORVID_GRASP_PLACE(_Ompl, Variant::kOmpl)
+CORVID_GRASP_PLACE(_Undamped, Variant::kUndamped)
 
-void BM_P3_GraspPlace_Smooth(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kSmooth, static_cast<int>(s.range(0)));
-}
+#define CORVID_P12(Suffix)                                            \
+  BENCHMARK(BM_P1_GraspPlace##Suffix)->Unit(benchmark::kMillisecond); \
+  BENCHMARK(BM_P2_GraspPlace##Suffix)->Unit(benchmark::kMillisecond)
+#define CORVID_P3(Suffix) \
+  BENCHMARK(BM_P3_GraspPlace##Suffix)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)
 
-BENCHMARK(BM_P1_GraspPlace)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P1_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_LBFGS)->Unit(benchmark::kMillisecond);
+CORVID_P12();
+CORVID_P3();
+CORVID_P12(_LBFGS);
 BENCHMARK(BM_P3_GraspPlace_LBFGS)->Arg(20)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P1_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_GaussNewton)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_GaussNewton)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P1_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_Analytic)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Analytic)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P1_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_AnalyticLong)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_AnalyticLong)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P2_GraspPlace_Long)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Long)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-void BM_P3_GraspPlace_SmoothExact(benchmark::State& s) {
-  run(s, BoundLevel::kPath, Variant::kSmoothExact, static_cast<int>(s.range(0)));
-}
-BENCHMARK(BM_P3_GraspPlace_SmoothExact)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Smooth)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+CORVID_P12(_GaussNewton);
+CORVID_P3(_GaussNewton);
+CORVID_P12(_Differences);
+CORVID_P3(_Differences);
+BENCHMARK(BM_P2_GraspPlace_DifferencesLong)->Unit(benchmark::kMillisecond);
+CORVID_P3(_DifferencesLong);
+BENCHMARK(BM_P2_GraspPlace_ShortCycles)->Unit(benchmark::kMillisecond);
+CORVID_P3(_ShortCycles);
+CORVID_P3(_Smooth);
+CORVID_P3(_SmoothDifferences);
 BENCHMARK(BM_P3_GraspPlace_Ompl)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_P2_GraspPlace_Undamped)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_P3_GraspPlace_Undamped)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+CORVID_P3(_Undamped);
 
 }  // namespace
 
