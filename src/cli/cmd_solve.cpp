@@ -65,6 +65,7 @@ int run(int argc, char** argv) {
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
   int coarsePath = pathopt::PathOptions().coarsePathSlices;
   double throwSwing = pathopt::PathOptions().throwSwingWeight;
+  int progressIterations = pathopt::PathOptions().solver.progressIterations;
 #ifdef CORVID_LGP_HAVE_PATHOPT
   int poseRestarts = pathopt::PathOptions{}.restarts;
 #else
@@ -104,6 +105,10 @@ int run(int argc, char** argv) {
   args.option("p2-time-limit", &levelLimit[1], "CPU seconds per P2 solve (of its thread)", 0.01, 1e5);
   args.option("p3-time-limit", &levelLimit[2], "CPU seconds per P3 solve (of its thread; it starts from its node's P2)", 0.01,
               1e5);
+  args.option("progress-iterations", &progressIterations,
+              "a bound solve gives up when its constraint violation has not halved over this "
+              "many iterations (optim::SolverOptions::progressIterations; 0 = never)",
+              0, 100000);
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("p1-restarts", &poseRestarts,
               "perturbed restarts of an infeasible P1 solve (P2 keeps the path options' "
@@ -213,6 +218,7 @@ int run(int argc, char** argv) {
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;
+  po.solver.progressIterations = progressIterations;
   if (smoothPath) {
     po.collisionVertexRows = true;
     po.pathToRest = true;

@@ -94,7 +94,10 @@ struct PathOptions {
   /// (with the exact curvature, the benchmark's P3 at 20 slices per phase cycles with
   /// period 8 without it: 300 iterations, infeasible; 60 with it) and the stall stop
   /// (15 iterations within 1e-4 violation and 1e-4 relative cost change: with the
-  /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum).
+  /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum), and the no-progress
+  /// stop after 30 iterations without halving the violation (50 before session 9: 87 % of
+  /// the P3 seconds of the puzzle runs went to infeasible P3s; with 30 the search runs
+  /// about 1.8x the P3s in 60 s and finds more solutions, docs/pathopt.md "Session 9").
   optim::SolverOptions solver = defaultSolverOptions();
 
   static optim::SolverOptions defaultSolverOptions() {
@@ -105,7 +108,7 @@ struct PathOptions {
     s.stallIterations = 15;
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;
-    s.progressIterations = 50;
+    s.progressIterations = 30;
     return s;
   }
   /// Add the curvature of every nonlinear constraint (equalities, and inequalities with a

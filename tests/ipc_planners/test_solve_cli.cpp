@@ -187,17 +187,23 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   EXPECT_EQ(paths, 1);
   // The settings before session 9 (differences everywhere, two-cycle damping only) still
   // solve it.
-  o = solve("box-on-tray", "mbts", {"--curvature", "differences", "--no-long-cycle-damping"});
+  o = solve("box-on-tray", "mbts",
+            {"--curvature", "differences", "--no-long-cycle-damping", "--progress-iterations", "0"});
   ASSERT_TRUE(o.exited);
   ASSERT_EQ(o.exitCode, 0) << err();
   s = summary();
   EXPECT_EQ(s["settings"]["curvature"], "differences");
   EXPECT_EQ(s["settings"]["no-long-cycle-damping"], "true");
+  EXPECT_EQ(s["settings"]["progress-iterations"], "0");
   EXPECT_EQ(s["solutions"].size(), 1u);
   o = solve("box-on-tray", "mbts", {"--curvature", "newton"});
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.exitCode, 2) << err();
   EXPECT_NE(err().find("differences"), std::string::npos) << err();
+  o = solve("box-on-tray", "mbts", {"--progress-iterations", "-1"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("--progress-iterations"), std::string::npos) << err();
 }
 
 TEST_F(SolveCli, TheSearchOrderFlagsReachTheSummaryAndTheGoalDistanceIsCounted) {

@@ -56,7 +56,7 @@ pathopt::PathOptions generousLimits() {
 
 /// RSS'18 p1's designed push is P3-feasible (and verified) with the settings before session
 /// 9: the curvature by differences everywhere, two-cycle damping only, MUMPS' automatic
-/// (METIS) ordering. With the defaults its P1 and P2 pass and its P3 ends infeasible (the
+/// (METIS) ordering, the no-progress stop after 50 iterations. With the defaults its P1 and P2 pass and its P3 ends infeasible (the
 /// stick slips in the hand at the push's end, violation 0.43); with differences and AMD its
 /// P1 fails. A push P3 is that sensitive to rounding (docs/lgp.md, "Session 9"); the test
 /// keeps the push rows, contact sides and verify of a real push in every run.
@@ -65,6 +65,7 @@ pathopt::PathOptions p1HandWrittenOptions() {
   o.analyticCurvature = false;
   o.solver.longCycleDamping = false;
   o.solver.mumpsPivotOrder = 7;
+  o.solver.progressIterations = 50;
   return o;
 }
 
