@@ -97,7 +97,7 @@ struct PathOptions {
   /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum), and the no-progress
   /// stop after 30 iterations without halving the violation (50 before session 9: 87 % of
   /// the P3 seconds of the puzzle runs went to infeasible P3s; with 30 the search runs
-  /// about 1.8x the P3s in 60 s and finds more solutions, docs/pathopt.md "Session 9").
+  /// about 1.5x the P3s in 60 s and finds more solutions, docs/pathopt.md "Session 9").
   optim::SolverOptions solver = defaultSolverOptions();
 
   static optim::SolverOptions defaultSolverOptions() {
