@@ -76,7 +76,8 @@ int run(int argc, char** argv) {
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false;
-  std::string curvature = "exact";
+  std::string curvature = "exact", traceLevelsText, p3ScheduleText;
+  int p3ProgressIterations = pathopt::PathOptions().pathProgressIterations;
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
                  "Programming: `corvid solve DOMAIN PROBLEM --scene SCENE` or `corvid solve "
@@ -109,6 +110,15 @@ int run(int argc, char** argv) {
               "a bound solve gives up when its constraint violation has not halved over this "
               "many iterations (optim::SolverOptions::progressIterations; 0 = never)",
               0, 100000);
+  args.option("p3-progress-iterations", &p3ProgressIterations,
+              "the no-progress stop of P3 solves (-1: as --progress-iterations)", -1, 100000);
+  args.option("p3-violation-schedule", &p3ScheduleText,
+              "a P3 solve gives up when, from iteration I on, its smallest constraint violation "
+              "so far is above V: 'I:V,I:V,...' or 'none' (optim::SolverOptions::"
+              "violationSchedule; docs/pathopt.md)");
+  args.option("trace-levels", &traceLevelsText,
+              "record every solver iteration (constraint violation, objective) of the bound "
+              "solves of these levels in summary.json, e.g. 3 or 1,2,3 (evaluations[].traces)");
   args.option("max-depth", &maxDepth, "longest skeleton searched", 1, 50);
   args.option("p1-restarts", &poseRestarts,
               "perturbed restarts of an infeasible P1 solve (P2 keeps the path options' "
@@ -186,6 +196,48 @@ int run(int argc, char** argv) {
   if (planner != "mbts" && !skeletonText.empty())
     throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();
+  std::vector<std::pair<int, double>> p3Schedule = pathopt::PathOptions().pathViolationSchedule;
+  if (args.given("p3-violation-schedule")) {
+    p3Schedule.clear();
+    if (p3ScheduleText != "none") {
+      std::istringstream in(p3ScheduleText);
+      std::string entry;
+      while (std::getline(in, entry, ',')) {
+        std::size_t used = 0, colon = entry.find(':');
+        int iteration = -1;
+        double violation = -1;
+        try {
+          iteration = std::stoi(entry.substr(0, colon), &used);
+          if (colon == std::string::npos || used != colon) throw std::invalid_argument("");
+          violation = std::stod(entry.substr(colon + 1), &used);
+          if (used != entry.size() - colon - 1) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+          iteration = -1;
+        }
+        if (iteration < 0 || !(violation >= 0))
+          throw UsageError("--p3-violation-schedule: expected 'none' or entries ITERATION:VIOLATION "
+                           "(an integer >= 0, a number >= 0) separated by commas, got '" +
+                           p3ScheduleText + "'");
+        p3Schedule.emplace_back(iteration, violation);
+      }
+      if (p3Schedule.empty() || p3ScheduleText.back() == ',')
+        throw UsageError("--p3-violation-schedule: expected 'none' or entries ITERATION:VIOLATION, got '" +
+                         p3ScheduleText + "'");
+    }
+  }
+  unsigned traceLevels = 0;
+  if (args.given("trace-levels")) {
+    std::size_t at = 0;
+    do {
+      const std::size_t comma = traceLevelsText.find(',', at);
+      const std::string level = traceLevelsText.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+      if (level != "1" && level != "2" && level != "3")
+        throw UsageError("--trace-levels: expected bound levels 1, 2 or 3 separated by commas, got '" +
+                         traceLevelsText + "'");
+      traceLevels |= 1u << (level[0] - '1');
+      at = comma == std::string::npos ? std::string::npos : comma + 1;
+    } while (at != std::string::npos);
+  }
 
 #ifdef CORVID_LGP_HAVE_STREAMS
   std::unique_ptr<planners::TaskPlanner> taskPlanner;
@@ -219,6 +271,8 @@ int run(int argc, char** argv) {
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;
   po.solver.progressIterations = progressIterations;
+  po.pathProgressIterations = p3ProgressIterations;
+  po.pathViolationSchedule = p3Schedule;
   if (smoothPath) {
     po.collisionVertexRows = true;
     po.pathToRest = true;
@@ -227,7 +281,7 @@ int run(int argc, char** argv) {
   po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
-  lgp::PathoptEvaluator evaluator(scene, lgpTask, po, poseRestarts);
+  lgp::PathoptEvaluator evaluator(scene, lgpTask, po, poseRestarts, traceLevels);
 
   lgp::SearchOptions so;
   so.timeLimit = timeLimit;

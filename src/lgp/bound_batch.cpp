@@ -57,6 +57,7 @@ BoundRecord boundRecord(int node, const pathopt::Skeleton& sk, int level, const 
   r.seconds = o.seconds;
   r.time = time;
   r.status = o.status;
+  r.traces = o.traces;
   return r;
 }
 

@@ -8,11 +8,19 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lgp/trajectory.hpp"
 #include "pathopt/skeleton.hpp"
 
 namespace corvid::lgp {
+
+/// The iterations of one solver run inside a bound solve (a bound makes several: restarts,
+/// contact sides, the P2 inside a P3, retries), for studying how solves progress.
+struct SolveTrace {
+  std::vector<double> violation;  ///< constraint violation (max norm) per iteration
+  std::vector<double> objective;  ///< objective per iteration
+};
 
 struct BoundOutcome {
   bool feasible = false;
@@ -30,6 +38,8 @@ struct BoundOutcome {
   /// Set on an infeasible outcome of a BoundEffort::kFirst job when the evaluator has more
   /// starts to try (a kRest job of the same bound may still find it feasible).
   bool moreStarts = false;
+  /// Every solver run of the bound in order, when the evaluator was asked to trace its level.
+  std::vector<SolveTrace> traces;
 };
 
 /// How much of its multi-start effort an evaluator spends on a job. The search evaluates a

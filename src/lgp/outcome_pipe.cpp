@@ -19,12 +19,30 @@ namespace corvid::lgp {
 
 using nlohmann::json;
 
+json tracesToJson(const std::vector<SolveTrace>& traces) {
+  json a = json::array();
+  for (const auto& t : traces) a.push_back({{"violation", t.violation}, {"objective", t.objective}});
+  return a;
+}
+
+std::vector<SolveTrace> tracesFromJson(const json& a) {
+  std::vector<SolveTrace> traces;
+  for (const auto& t : a) {
+    SolveTrace s;
+    s.violation = t.at("violation").get<std::vector<double>>();
+    s.objective = t.at("objective").get<std::vector<double>>();
+    traces.push_back(std::move(s));
+  }
+  return traces;
+}
+
 std::string outcomeToText(const BoundOutcome& o) {
   json j = {{"feasible", o.feasible},   {"cost", o.cost},
             {"eq", o.eqViolation},      {"ineq", o.ineqViolation},
             {"iterations", o.iterations}, {"seconds", o.seconds},
             {"status", o.status}, {"moreStarts", o.moreStarts}};
   if (o.trajectory) j["trajectory"] = trajectoryToJson(*o.trajectory);
+  if (!o.traces.empty()) j["traces"] = tracesToJson(o.traces);
   return j.dump();
 }
 
@@ -39,6 +57,7 @@ BoundOutcome outcomeFromText(const std::string& text) {
   o.seconds = j.at("seconds").get<double>();
   o.status = j.at("status").get<std::string>();
   o.moreStarts = j.value("moreStarts", false);
+  if (j.contains("traces")) o.traces = tracesFromJson(j.at("traces"));
   if (j.contains("trajectory"))
     o.trajectory = std::make_shared<Trajectory>(
         parseTrajectory(j.at("trajectory").get<std::string>(), "child process"));

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "lgp/bound_evaluator.hpp"
 
 namespace corvid::lgp {
@@ -19,6 +21,11 @@ namespace corvid::lgp {
 /// Serialises the outcome (warmStart is dropped: it is a pointer into the child).
 std::string outcomeToText(const BoundOutcome& o);
 BoundOutcome outcomeFromText(const std::string& text);
+
+/// Solver traces as JSON: [{"violation": [...], "objective": [...]}, ...] (in the outcome
+/// text and in summary.json's evaluations).
+nlohmann::json tracesToJson(const std::vector<SolveTrace>& traces);
+std::vector<SolveTrace> tracesFromJson(const nlohmann::json& a);
 
 /// "<decimal length>\n<payload>": one message of a child's pipe.
 std::string frameText(const std::string& payload);

@@ -13,8 +13,12 @@ namespace {
 class PathoptWorker : public BoundWorker {
  public:
   PathoptWorker(const geometry::Scene& scene, const LgpTask& task,
-                const pathopt::PathOptions& options, int poseRestarts)
-      : scene_(scene), task_(task), options_(options), poseRestarts_(poseRestarts) {}
+                const pathopt::PathOptions& options, int poseRestarts, unsigned traceLevels)
+      : scene_(scene),
+        task_(task),
+        options_(options),
+        poseRestarts_(poseRestarts),
+        traceLevels_(traceLevels) {}
 
   BoundOutcome evaluate(const BoundJob& job) override {
     pathopt::PathOptions o = options_;
@@ -25,12 +29,28 @@ class PathoptWorker : public BoundWorker {
       o.starts = job.effort == BoundEffort::kFirst  ? pathopt::PathOptions::Starts::kFirst
                  : job.effort == BoundEffort::kRest ? pathopt::PathOptions::Starts::kRest
                                                     : pathopt::PathOptions::Starts::kAll;
+    std::vector<SolveTrace> traces;
+    if (traceLevels_ & (1u << (static_cast<unsigned>(job.level) - 1))) {
+      // One entry per iteration: leaving the restoration phase, Ipopt reports its last
+      // iteration again in regular mode, and that report is kept.
+      o.solver.iterationObserver = [&traces](const optim::IterationInfo& it) {
+        if (it.iteration == 0 || traces.empty()) traces.emplace_back();
+        SolveTrace& t = traces.back();
+        if (static_cast<int>(t.violation.size()) == it.iteration + 1) {
+          t.violation.pop_back();
+          t.objective.pop_back();
+        }
+        t.violation.push_back(it.primalInfeasibility);
+        t.objective.push_back(it.objective);
+      };
+    }
     const pathopt::BoundResult* init = nullptr;
     if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
       init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());
     auto r = std::make_shared<pathopt::BoundResult>(
         pathopt::solveBound(scene_, *job.skeleton, job.level, o, init));
     BoundOutcome out;
+    out.traces = std::move(traces);
     out.feasible = r->feasible;
     out.cost = r->cost;
     out.eqViolation = r->equalityViolation;
@@ -80,16 +100,22 @@ class PathoptWorker : public BoundWorker {
   const LgpTask& task_;
   pathopt::PathOptions options_;
   int poseRestarts_;
+  unsigned traceLevels_;
 };
 
 }  // namespace
 
 PathoptEvaluator::PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
-                                   const pathopt::PathOptions& options, int poseRestarts)
-    : scene_(scene), task_(task), options_(options), poseRestarts_(poseRestarts) {}
+                                   const pathopt::PathOptions& options, int poseRestarts,
+                                   unsigned traceLevels)
+    : scene_(scene),
+      task_(task),
+      options_(options),
+      poseRestarts_(poseRestarts),
+      traceLevels_(traceLevels) {}
 
 std::unique_ptr<BoundWorker> PathoptEvaluator::makeWorker() const {
-  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_);
+  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_, traceLevels_);
 }
 
 Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,

@@ -17,8 +17,11 @@ class PathoptEvaluator : public BoundEvaluator {
  public:
   /// `scene` and `task` must outlive the evaluator. `options.seed` is replaced per job.
   /// `poseRestarts` >= 0 replaces options.restarts for P1 solves only (-1: as `options`).
+  /// `traceLevels`: bit k - 1 set records the solver traces of level-k bounds in their
+  /// outcomes (BoundOutcome::traces).
   PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
-                   const pathopt::PathOptions& options, int poseRestarts = -1);
+                   const pathopt::PathOptions& options, int poseRestarts = -1,
+                   unsigned traceLevels = 0);
   std::unique_ptr<BoundWorker> makeWorker() const override;
 
  private:
@@ -26,6 +29,7 @@ class PathoptEvaluator : public BoundEvaluator {
   const LgpTask& task_;
   pathopt::PathOptions options_;
   int poseRestarts_;
+  unsigned traceLevels_;
 };
 
 /// The trajectory file of a P3 result: every frame with geometry that is not a robot link

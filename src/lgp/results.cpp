@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/diagnostics.hpp"
+#include "lgp/outcome_pipe.hpp"
 
 namespace corvid::lgp {
 
@@ -70,6 +71,7 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
                      {"status", e.status}};
     if (e.started >= 0) ev["started"] = e.started;
     if (e.finished >= 0) ev["finished"] = e.finished;
+    if (!e.traces.empty()) ev["traces"] = tracesToJson(e.traces);
     evals.push_back(std::move(ev));
   }
   j["evaluations"] = evals;

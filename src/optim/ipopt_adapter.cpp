@@ -330,12 +330,22 @@ bool IpoptAdapter::stallSumOk() const {
 }
 
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
-                                         Ipopt::Number f, Ipopt::Number infPr, Ipopt::Number,
-                                         Ipopt::Number,
+                                         Ipopt::Number f, Ipopt::Number infPr, Ipopt::Number infDu,
+                                         Ipopt::Number mu,
                                          Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                          Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  if (options_.iterationObserver) {
+    IterationInfo info;
+    info.iteration = iter;
+    info.objective = f;
+    info.primalInfeasibility = infPr;
+    info.dualInfeasibility = infDu;
+    info.mu = mu;
+    info.restoration = mode == Ipopt::RestorationPhaseMode;
+    options_.iterationObserver(info);
+  }
   if (options_.stallIterations > 0 && mode == Ipopt::RegularMode) {
     if (infPr <= options_.stallConstraintTolerance && stallSumOk()) {
       objectiveHistory_.push_back(f);
@@ -350,6 +360,14 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
     } else {
       objectiveHistory_.clear();
     }
+  }
+  if (!options_.violationSchedule.empty()) {
+    bestViolation_ = std::min(bestViolation_, static_cast<double>(infPr));
+    for (const auto& [from, limit] : options_.violationSchedule)
+      if (iter >= from && bestViolation_ > limit) {
+        aboveSchedule_ = true;
+        return false;
+      }
   }
   if (options_.progressIterations > 0) {
     violationHistory_.push_back(infPr);

@@ -5,6 +5,7 @@
 
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <limits>
 #include <vector>
 
 #include "optim/problem.hpp"
@@ -54,6 +55,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   /// The stall stop's summed-violation condition (SolverOptions::stallViolationSum).
   bool stallSumOk() const;
   bool noProgress() const { return noProgress_; }
+  bool aboveSchedule() const { return aboveSchedule_; }
   int iterations() const { return iterations_; }
   bool hasFinal() const { return hasFinal_; }
   const Eigen::VectorXd& finalX() const { return finalX_; }
@@ -100,6 +102,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool timedOut_ = false;
   bool stalled_ = false;
   bool noProgress_ = false;
+  bool aboveSchedule_ = false;
+  double bestViolation_ = std::numeric_limits<double>::infinity();
   std::vector<double> violationHistory_;  // inf_pr of consecutive regular-mode iterations
   std::vector<double> objectiveHistory_;  // objective of consecutive feasible iterations
   int iterations_ = 0;

@@ -57,6 +57,9 @@ std::string SolverOptions::validate() const {
   if (stallIterations < 0) out << "stallIterations must be >= 0. ";
   if (progressIterations < 0) out << "progressIterations must be >= 0. ";
   if (!(progressFactor > 0 && progressFactor <= 1)) out << "progressFactor must be in (0, 1]. ";
+  for (const auto& [iteration, violation] : violationSchedule)
+    if (iteration < 0 || !(violation >= 0))
+      out << "violationSchedule entries need an iteration >= 0 and a violation >= 0. ";
   if (!(stallRelativeDecrease >= 0)) out << "stallRelativeDecrease must be >= 0. ";
   if (!(stallConstraintTolerance > 0)) out << "stallConstraintTolerance must be positive. ";
   std::string s = out.str();
@@ -245,6 +248,10 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   if (status == Ipopt::User_Requested_Stop && nlp->noProgress()) {
     result.status = SolverStatus::kInfeasible;
     result.message = "violation stalled";
+  }
+  if (status == Ipopt::User_Requested_Stop && nlp->aboveSchedule()) {
+    result.status = SolverStatus::kInfeasible;
+    result.message = "violation above schedule";
   }
   result.iterations = nlp->iterations();
   if (nlp->hasFinal()) {

@@ -4,6 +4,7 @@
 /// validator, a status that distinguishes why the solver stopped, brief and full reports.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,16 @@ double threadCpuSeconds();
 enum class HessianMode {
   kGaussNewton,  ///< 2 J^T J of the sum-of-squares costs; constraint curvature ignored
   kLimitedMemory,  ///< Ipopt's limited-memory quasi-Newton (L-BFGS) approximation
+};
+
+/// One Ipopt iteration as its intermediate callback reports it (iteration 0 is the start).
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0;
+  double primalInfeasibility = 0;  ///< Ipopt's inf_pr: max norm of the constraint violation
+  double dualInfeasibility = 0;    ///< Ipopt's inf_du
+  double mu = 0;                   ///< barrier parameter
+  bool restoration = false;        ///< the iteration belongs to the restoration phase
 };
 
 struct SolverOptions {
@@ -59,6 +70,12 @@ struct SolverOptions {
   int progressIterations = 0;
   double progressFactor = 0.5;
   double progressViolation = 1e-2;
+  /// Give up, reporting local infeasibility ("violation above schedule"), once at an
+  /// iteration i of an entry (i, v) the smallest constraint violation (inf_pr) so far is
+  /// still above v. Entries in any order; empty disables. For searches: traces of the
+  /// puzzles' path solves showed that a solve whose violation has not come below 1 by
+  /// iteration 20 (0.3 by 40, 0.1 by 60) did not end feasible (docs/pathopt.md, session 10).
+  std::vector<std::pair<int, double>> violationSchedule;
   /// Levenberg-Marquardt damping against two-cycles (kGaussNewton only): when the accepted
   /// steps of consecutive iterations reverse direction (cosine below -0.8) twice in a row,
   /// the Gauss-Newton diagonal is scaled by (1 + rho), rho starting at 1 and growing 4x per
@@ -88,6 +105,9 @@ struct SolverOptions {
   /// Values are converted to the option's registered type (string, integer or number); an
   /// unknown name or a malformed value makes solve() return kInvalidProblem.
   std::vector<std::pair<std::string, std::string>> ipoptOptions;
+  /// Called once per iteration, before the early-stop tests, for traces of how solves
+  /// progress (`corvid solve --trace-levels`). Must not throw; may be empty.
+  std::function<void(const IterationInfo&)> iterationObserver;
 
   /// Empty when valid, otherwise what is wrong (one sentence per problem).
   std::string validate() const;

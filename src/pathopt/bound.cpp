@@ -103,6 +103,10 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
   if (so.stallIterations > 0 && so.stallViolationSum <= 0)
     so.stallViolationSum = 0.5 * o.feasibilityTolerance;
   if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
+  if (pp.level() == BoundLevel::kPath) {
+    if (o.pathProgressIterations >= 0) so.progressIterations = o.pathProgressIterations;
+    so.violationSchedule = o.pathViolationSchedule;
+  }
   if (pp.level() == BoundLevel::kPath && o.pathBoundPush > 0) {
     // A warm start: Ipopt's default moves every start 1 % off its bounds (joint limits,
     // the slacks of active inequalities), which breaks the P2 point's equalities.

@@ -28,6 +28,10 @@ std::string PathOptions::validate() const {
   if (!(feasibilityTolerance > 0)) out << "feasibilityTolerance must be positive. ";
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (poseMaxIterations < 1) out << "poseMaxIterations must be positive. ";
+  if (pathProgressIterations < -1) out << "pathProgressIterations must be >= -1. ";
+  for (const auto& [iteration, violation] : pathViolationSchedule)
+    if (iteration < 0 || !(violation >= 0))
+      out << "pathViolationSchedule entries need an iteration >= 0 and a violation >= 0. ";
   if (restarts < 0) out << "restarts must be >= 0. ";
   if (contactSides < 0) out << "contactSides must be >= 0. ";
   if (collisionRechecks < 0) out << "collisionRechecks must be >= 0. ";

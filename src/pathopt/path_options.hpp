@@ -169,6 +169,10 @@ struct PathOptions {
   /// Iteration cap of each P1 solve (a 2-slice program: feasible ones converge in 5-30
   /// iterations on the RSS'18 puzzles, and the search runs hundreds of them).
   int poseMaxIterations = 100;
+  /// The full path's (P3's) own early stops, replacing the solver's for kPath solves:
+  /// optim::SolverOptions::progressIterations (-1: the solver's) and violationSchedule.
+  int pathProgressIterations = -1;
+  std::vector<std::pair<int, double>> pathViolationSchedule;
   double restartNoise = 0.5;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.

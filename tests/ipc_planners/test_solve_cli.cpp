@@ -206,6 +206,78 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   EXPECT_NE(err().find("--progress-iterations"), std::string::npos) << err();
 }
 
+// --trace-levels 3 puts every P3 solver iteration into summary.json, and only P3's.
+TEST_F(SolveCli, TraceLevelsRecordTheIterationsOfTheChosenLevels) {
+  auto o = solve("box-on-tray", "mbts",
+                 {"--skeleton", "(grasp gripperR box) (place gripperR box tray)", "--trace-levels", "3"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  json s = summary();
+  EXPECT_EQ(s["settings"]["trace-levels"], "3");
+  int paths = 0;
+  for (const auto& e : s["evaluations"]) {
+    if (e["level"] != 3) {
+      EXPECT_FALSE(e.contains("traces")) << e.dump();
+      continue;
+    }
+    ++paths;
+    ASSERT_TRUE(e.contains("traces")) << e.dump();
+    int iterations = 0;
+    for (const auto& t : e["traces"]) {
+      ASSERT_EQ(t["violation"].size(), t["objective"].size());
+      iterations += static_cast<int>(t["violation"].size()) - 1;
+    }
+    EXPECT_EQ(iterations, e["iterations"].get<int>()) << e.dump();
+    EXPECT_LT(e["traces"].back()["violation"].back().get<double>(), 1e-4);  // feasible
+  }
+  EXPECT_EQ(paths, 1);
+  for (const char* bad : {"4", "", "1,,3", "p3"}) {
+    o = solve("box-on-tray", "mbts", {"--trace-levels", bad});
+    ASSERT_TRUE(o.exited);
+    EXPECT_EQ(o.exitCode, 2) << bad << ": " << err();
+    EXPECT_NE(err().find("--trace-levels"), std::string::npos) << err();
+  }
+}
+
+// P3's own early stops: a schedule that asks for no violation at iteration 0 ends the
+// grasp-place path at its start, and P1/P2 do not see it.
+TEST_F(SolveCli, P3StopFlagsReachThePathSolvesOnly) {
+  const std::string skeleton = "(grasp gripperR box) (place gripperR box tray)";
+  auto o = solve("box-on-tray", "mbts",
+                 {"--skeleton", skeleton, "--p3-violation-schedule", "0:0", "--p3-progress-iterations", "40"});
+  ASSERT_TRUE(o.exited);
+  json s = summary();
+  EXPECT_EQ(s["settings"]["p3-violation-schedule"], "0:0");
+  EXPECT_EQ(s["settings"]["p3-progress-iterations"], "40");
+  EXPECT_EQ(s["solutions"].size(), 0u);
+  int paths = 0;
+  for (const auto& e : s["evaluations"]) {
+    const std::string status = e["status"];
+    if (e["level"] != 3) {
+      EXPECT_EQ(e["feasible"], true) << e.dump();
+      continue;
+    }
+    ++paths;
+    EXPECT_EQ(e["feasible"], false) << e.dump();
+    EXPECT_EQ(e["iterations"], 0) << e.dump();
+    EXPECT_NE(status.find("violation above schedule"), std::string::npos) << status;
+  }
+  EXPECT_EQ(paths, 1);
+  o = solve("box-on-tray", "mbts", {"--skeleton", skeleton, "--p3-violation-schedule", "none"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  EXPECT_EQ(summary()["solutions"].size(), 1u);
+  for (const char* bad : {"", "20", "20:", ":1", "20:1,", "20:-1", "-3:1", "2x:1", "20:1x"}) {
+    o = solve("box-on-tray", "mbts", {"--p3-violation-schedule", bad});
+    ASSERT_TRUE(o.exited);
+    EXPECT_EQ(o.exitCode, 2) << "'" << bad << "': " << err();
+    EXPECT_NE(err().find("--p3-violation-schedule"), std::string::npos) << err();
+  }
+  o = solve("box-on-tray", "mbts", {"--p3-progress-iterations", "-2"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+}
+
 TEST_F(SolveCli, TheSearchOrderFlagsReachTheSummaryAndTheGoalDistanceIsCounted) {
   auto o = solve("box-on-tray", "mbts", {"--one-pass-p2", "--no-expand-all", "--p1-share", "0.5"});
   ASSERT_TRUE(o.exited);

@@ -137,6 +137,20 @@ TEST(BoundPool, CountsTheCpuOfRunningChildren) {
   EXPECT_EQ(pool.runningCpuSeconds(), 0.0) << "nothing runs any more";
 }
 
+TEST(OutcomePipe, OutcomeTextKeepsTraces) {
+  BoundOutcome o;
+  o.feasible = true;
+  o.iterations = 3;
+  o.status = "converged";
+  o.traces = {{{1.0, 1e-3, 1e-9}, {4.0, 3.5, 3.25}}, {{2.0}, {0.125}}};
+  const BoundOutcome back = outcomeFromText(outcomeToText(o));
+  ASSERT_EQ(back.traces.size(), 2u);
+  EXPECT_EQ(back.traces[0].violation, o.traces[0].violation);
+  EXPECT_EQ(back.traces[0].objective, o.traces[0].objective);
+  EXPECT_EQ(back.traces[1].objective, o.traces[1].objective);
+  EXPECT_TRUE(outcomeFromText(outcomeToText(BoundOutcome{})).traces.empty());
+}
+
 TEST(OutcomePipe, FramesSurviveSplitReads) {
   const std::string a = frameText("{\"x\":1}"), b = frameText(""), c = frameText("hello\nworld");
   const std::string all = a + b + c;

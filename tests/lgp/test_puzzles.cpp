@@ -143,6 +143,34 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
   EXPECT_GT(iterations[1], 2 * o.poseMaxIterations);
 }
 
+// The traces of a bound: one per solver run (the plain start, two restarts, the curvature
+// fallback), each from its start point, together as many iterations as the outcome reports.
+TEST(PathoptEvaluator, TracesEverySolverRunOfATracedLevelOnly) {
+  Loaded l = load("rss18/p4");
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  BoundJob job;
+  job.skeleton = &sk;
+  job.level = pathopt::BoundLevel::kPose;
+  job.seed = 1;
+  const pathopt::PathOptions o = generousLimits();
+  BoundOutcome untraced = PathoptEvaluator(l.scene, l.task, o, 2, 0b110).makeWorker()->evaluate(job);
+  EXPECT_TRUE(untraced.traces.empty());
+  BoundOutcome r = PathoptEvaluator(l.scene, l.task, o, 2, 0b001).makeWorker()->evaluate(job);
+  EXPECT_FALSE(r.feasible) << r.status;
+  ASSERT_GE(r.traces.size(), 3u) << r.status;
+  int iterations = 0;
+  for (const SolveTrace& t : r.traces) {
+    ASSERT_FALSE(t.violation.empty());
+    ASSERT_EQ(t.violation.size(), t.objective.size());
+    iterations += static_cast<int>(t.violation.size()) - 1;
+    EXPECT_GT(t.violation.back(), 1e-3);  // the ball stays out of reach in every run
+  }
+  EXPECT_EQ(iterations, r.iterations);
+  EXPECT_EQ(untraced.iterations, r.iterations);  // observing changes nothing
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Puzzle,
                          ::testing::Range<std::size_t>(0, testing::puzzleSkeletons().size()),
                          [](const ::testing::TestParamInfo<std::size_t>& i) {

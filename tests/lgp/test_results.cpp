@@ -68,6 +68,18 @@ TEST(Results, SummaryHoldsEvaluationsSolutionsAndRanking) {
   EXPECT_DOUBLE_EQ(j["solutions"][0]["time"].get<double>(), 1.25);
   EXPECT_EQ(j["solutions"][1]["skeleton"][1]["action"], "hitSlide");
   EXPECT_EQ(j["ranking"], nlohmann::json({2, 1}));
+  EXPECT_FALSE(j["evaluations"][0].contains("traces"));
+}
+
+TEST(Results, TracedEvaluationsCarryTheirTraces) {
+  SearchResult r = result();
+  r.records[0].traces = {{{1.0, 0.5, 0.0}, {3.0, 2.0, 2.5}}, {{0.25}, {7.0}}};
+  auto j = nlohmann::json::parse(summaryJson(r, SummaryInfo{}, true));
+  const auto& t = j["evaluations"][0]["traces"];
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0]["violation"], nlohmann::json({1.0, 0.5, 0.0}));
+  EXPECT_EQ(t[0]["objective"], nlohmann::json({3.0, 2.0, 2.5}));
+  EXPECT_EQ(t[1]["violation"], nlohmann::json({0.25}));
 }
 
 TEST(Results, SolutionFolderHasPlanAndTrajectory) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <thread>
+#include <vector>
 
 #include "lambda_term.hpp"
 #include "optim/finite_difference.hpp"
@@ -173,8 +174,8 @@ TEST(Solver, VariableBoundIsRespected) {
   EXPECT_NEAR(r.cost, 4.0, 1e-5);
 }
 
-TEST(Solver, InconsistentEqualityIsInfeasible) {
-  // x^2 + 1 = 0 has no real solution: Ipopt reports local infeasibility.
+// x^2 + 1 = 0 with a small cost on x: no real solution, the violation is at least 1.
+Problem unreachableCircle() {
   Problem p;
   p.addVariable("x");
   p.addTerm(makeTerm("circle", 1, {0},
@@ -189,11 +190,86 @@ TEST(Solver, InconsistentEqualityIsInfeasible) {
                        j(0, 0) = 0.1;
                      }),
             TermKind::kCost);
+  return p;
+}
+
+TEST(Solver, InconsistentEqualityIsInfeasible) {
+  // x^2 + 1 = 0 has no real solution: Ipopt reports local infeasibility.
+  Problem p = unreachableCircle();
   SolverOptions o;
   o.hessian = HessianMode::kLimitedMemory;
   SolverResult r = solve(p, Eigen::VectorXd::Constant(1, 0.5), o);
   EXPECT_EQ(r.status, SolverStatus::kInfeasible) << r.fullReport();
   EXPECT_GT(r.violation.equalitySum, 0.5);
+}
+
+TEST(Solver, IterationObserverSeesEveryIterationFromTheStart) {
+  // x + y = 1 from (0, 0): the start violates the line by 1; a Newton step on this
+  // quadratic program lands on it.
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 2;
+                       v[1] = x[1] - 1;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("line", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] + x[1] - 1;
+                       j(0, 0) = 1;
+                       j(0, 1) = 1;
+                     }),
+            TermKind::kEquality);
+  std::vector<IterationInfo> seen;
+  SolverOptions o;
+  o.iterationObserver = [&seen](const IterationInfo& i) { seen.push_back(i); };
+  SolverResult r = solve(p, Eigen::Vector2d(0, 0), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(r.iterations) + 1);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k].iteration, static_cast<int>(k));
+    EXPECT_FALSE(seen[k].restoration);
+    EXPECT_GT(seen[k].mu, 0);
+  }
+  EXPECT_NEAR(seen.front().primalInfeasibility, 1.0, 1e-12);
+  EXPECT_NEAR(seen.front().objective, 5.0, 1e-12);  // (0 - 2)^2 + (0 - 1)^2
+  EXPECT_LT(seen.back().primalInfeasibility, 1e-8);
+  EXPECT_NEAR(seen.back().objective, r.cost, 1e-9);
+}
+
+// Both early stops end such a solve as infeasible at the iteration their rule names, before
+// Ipopt itself gives up.
+TEST(Solver, EarlyStopsEndAnUnreachableSolveWhereTheirRuleSays) {
+  const Problem p = unreachableCircle();
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, 0.5);
+  SolverOptions o;
+  o.hessian = HessianMode::kLimitedMemory;
+  const SolverResult free = solve(p, x0, o);
+  ASSERT_GT(free.iterations, 6) << free.fullReport();  // Ipopt alone takes longer (8)
+  SolverOptions progress = o;
+  progress.progressIterations = 3;  // 2 x 3 entries (iterations 0..5), then it compares
+  SolverResult r = solve(p, x0, progress);
+  EXPECT_EQ(r.status, SolverStatus::kInfeasible) << r.fullReport();
+  EXPECT_EQ(r.message, "violation stalled");
+  EXPECT_EQ(r.iterations, 5);
+  SolverOptions schedule = o;
+  schedule.violationSchedule = {{7, 2.0}, {4, 0.5}};  // the second entry ends it
+  r = solve(p, x0, schedule);
+  EXPECT_EQ(r.status, SolverStatus::kInfeasible) << r.fullReport();
+  EXPECT_EQ(r.message, "violation above schedule");
+  EXPECT_EQ(r.iterations, 4);
+  schedule.violationSchedule = {{2, 1.5}};  // the start's violation is 1.25: never above
+  r = solve(p, x0, schedule);
+  EXPECT_EQ(r.iterations, free.iterations) << r.fullReport();
+  EXPECT_EQ(r.message, free.message);
+  schedule.violationSchedule = {{-1, 1.0}};
+  EXPECT_NE(schedule.validate().find("violationSchedule"), std::string::npos);
+  schedule.violationSchedule = {{3, -0.5}};
+  EXPECT_EQ(solve(p, x0, schedule).status, SolverStatus::kInvalidProblem);
 }
 
 TEST(Solver, IterationLimitIsReported) {
