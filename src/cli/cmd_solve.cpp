@@ -31,6 +31,49 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// "20:1,40:0.3,60:0.1" (the form --p3-violation-schedule reads), "none" when empty.
+std::string scheduleText(const std::vector<std::pair<int, double>>& schedule) {
+  std::string out;
+  for (const auto& [iteration, violation] : schedule) {
+    char entry[48];
+    std::snprintf(entry, sizeof entry, "%s%d:%g", out.empty() ? "" : ",", iteration, violation);
+    out += entry;
+  }
+  return out.empty() ? "none" : out;
+}
+
+/// The schedule of --p3-violation-schedule: "none" or ITERATION:VIOLATION entries.
+std::vector<std::pair<int, double>> parseSchedule(const std::string& text) {
+  std::vector<std::pair<int, double>> schedule;
+  if (text == "none") return schedule;
+  auto bad = [&] {
+    return corvid::UsageError("--p3-violation-schedule: expected 'none' or entries "
+                              "ITERATION:VIOLATION (an integer >= 0, a number >= 0) separated by "
+                              "commas, got '" + text + "'");
+  };
+  if (text.empty() || text.back() == ',') throw bad();
+  std::istringstream in(text);
+  std::string entry;
+  while (std::getline(in, entry, ',')) {
+    const std::size_t colon = entry.find(':');
+    if (colon == std::string::npos) throw bad();
+    std::size_t used = 0;
+    int iteration = -1;
+    double violation = -1;
+    try {
+      iteration = std::stoi(entry.substr(0, colon), &used);
+      if (used != colon) throw bad();
+      violation = std::stod(entry.substr(colon + 1), &used);
+      if (used != entry.size() - colon - 1) throw bad();
+    } catch (const std::logic_error&) {  // stoi/stod: no number, or out of range
+      throw bad();
+    }
+    if (iteration < 0 || !(violation >= 0)) throw bad();
+    schedule.emplace_back(iteration, violation);
+  }
+  return schedule;
+}
+
 #ifdef CORVID_LGP_HAVE_STREAMS
 /// Reports how a skeleton stream ended when the planner is the reason; returns the exit code
 /// to use when there is no solution, or -1 when the search's own status decides.
@@ -76,7 +119,8 @@ int run(int argc, char** argv) {
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false;
-  std::string curvature = "exact", traceLevelsText, p3ScheduleText;
+  std::string curvature = "exact", traceLevelsText;
+  std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
   int p3ProgressIterations = pathopt::PathOptions().pathProgressIterations;
   ArgParser args("corvid solve",
                  "Finds physically consistent manipulation plans by Logic-Geometric "
@@ -107,15 +151,17 @@ int run(int argc, char** argv) {
   args.option("p3-time-limit", &levelLimit[2], "CPU seconds per P3 solve (of its thread; it starts from its node's P2)", 0.01,
               1e5);
   args.option("progress-iterations", &progressIterations,
-              "a bound solve gives up when its constraint violation has not halved over this "
-              "many iterations (optim::SolverOptions::progressIterations; 0 = never)",
+              "a P1 or P2 solve gives up when its constraint violation has not halved over "
+              "this many iterations (optim::SolverOptions::progressIterations; 0 = never; P3 "
+              "has its own, --p3-progress-iterations)",
               0, 100000);
   args.option("p3-progress-iterations", &p3ProgressIterations,
-              "the no-progress stop of P3 solves (-1: as --progress-iterations)", -1, 100000);
+              "the no-progress stop of P3 solves (-1: as --progress-iterations; 0 = never)", -1,
+              100000);
   args.option("p3-violation-schedule", &p3ScheduleText,
               "a P3 solve gives up when, from iteration I on, its smallest constraint violation "
               "so far is above V: 'I:V,I:V,...' or 'none' (optim::SolverOptions::"
-              "violationSchedule; docs/pathopt.md)");
+              "violationSchedule, docs/pathopt.md)");
   args.option("trace-levels", &traceLevelsText,
               "record every solver iteration (constraint violation, objective) of the bound "
               "solves of these levels in summary.json, e.g. 3 or 1,2,3 (evaluations[].traces)");
@@ -196,35 +242,7 @@ int run(int argc, char** argv) {
   if (planner != "mbts" && !skeletonText.empty())
     throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();
-  std::vector<std::pair<int, double>> p3Schedule = pathopt::PathOptions().pathViolationSchedule;
-  if (args.given("p3-violation-schedule")) {
-    p3Schedule.clear();
-    if (p3ScheduleText != "none") {
-      std::istringstream in(p3ScheduleText);
-      std::string entry;
-      while (std::getline(in, entry, ',')) {
-        std::size_t used = 0, colon = entry.find(':');
-        int iteration = -1;
-        double violation = -1;
-        try {
-          iteration = std::stoi(entry.substr(0, colon), &used);
-          if (colon == std::string::npos || used != colon) throw std::invalid_argument("");
-          violation = std::stod(entry.substr(colon + 1), &used);
-          if (used != entry.size() - colon - 1) throw std::invalid_argument("");
-        } catch (const std::exception&) {
-          iteration = -1;
-        }
-        if (iteration < 0 || !(violation >= 0))
-          throw UsageError("--p3-violation-schedule: expected 'none' or entries ITERATION:VIOLATION "
-                           "(an integer >= 0, a number >= 0) separated by commas, got '" +
-                           p3ScheduleText + "'");
-        p3Schedule.emplace_back(iteration, violation);
-      }
-      if (p3Schedule.empty() || p3ScheduleText.back() == ',')
-        throw UsageError("--p3-violation-schedule: expected 'none' or entries ITERATION:VIOLATION, got '" +
-                         p3ScheduleText + "'");
-    }
-  }
+  const std::vector<std::pair<int, double>> p3Schedule = parseSchedule(p3ScheduleText);
   unsigned traceLevels = 0;
   if (args.given("trace-levels")) {
     std::size_t at = 0;

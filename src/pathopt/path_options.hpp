@@ -171,8 +171,14 @@ struct PathOptions {
   int poseMaxIterations = 100;
   /// The full path's (P3's) own early stops, replacing the solver's for kPath solves:
   /// optim::SolverOptions::progressIterations (-1: the solver's) and violationSchedule.
-  int pathProgressIterations = -1;
-  std::vector<std::pair<int, double>> pathViolationSchedule;
+  /// Since session 10: the no-progress stop at 50 and a schedule of 1 by iteration 20, 0.3
+  /// by 40, 0.1 by 60. Traces of every P3 solver run of two puzzle benchmarks (all eight
+  /// puzzles, 60 s, seeds 1 and 2, the stop at 50): the schedule cuts none of the 63 runs that
+  /// ended feasible and 41 % of the iterations of the others; the stop at 30 (session 9)
+  /// cut 8 feasible runs for 37 %. Over the puzzles: 56 verified solutions against 50
+  /// (docs/pathopt.md, "Session 10").
+  int pathProgressIterations = 50;
+  std::vector<std::pair<int, double>> pathViolationSchedule = {{20, 1.0}, {40, 0.3}, {60, 0.1}};
   double restartNoise = 0.5;
   /// When a solve ends infeasible, solve once more from the same start with
   /// numericCurvature flipped (the two Hessians fail on different problems), time permitting.

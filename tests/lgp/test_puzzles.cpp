@@ -56,7 +56,8 @@ pathopt::PathOptions generousLimits() {
 
 /// RSS'18 p1's designed push is P3-feasible (and verified) with the settings before session
 /// 9: the curvature by differences everywhere, two-cycle damping only, MUMPS' automatic
-/// (METIS) ordering, the no-progress stop after 50 iterations. With the defaults its P1 and P2 pass and its P3 ends infeasible (the
+/// (METIS) ordering, the no-progress stop after 50 iterations and no violation schedule
+/// for P3 (session 10's). With the defaults its P1 and P2 pass and its P3 ends infeasible (the
 /// stick slips in the hand at the push's end, violation 0.43); with differences and AMD its
 /// P1 fails. A push P3 is that sensitive to rounding (docs/lgp.md, "Session 9"); the test
 /// keeps the push rows, contact sides and verify of a real push in every run.
@@ -66,6 +67,8 @@ pathopt::PathOptions p1HandWrittenOptions() {
   o.solver.longCycleDamping = false;
   o.solver.mumpsPivotOrder = 7;
   o.solver.progressIterations = 50;
+  o.pathProgressIterations = -1;
+  o.pathViolationSchedule.clear();
   return o;
 }
 
