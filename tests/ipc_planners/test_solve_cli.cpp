@@ -267,6 +267,13 @@ TEST_F(SolveCli, P3StopFlagsReachThePathSolvesOnly) {
   ASSERT_TRUE(o.exited);
   ASSERT_EQ(o.exitCode, 0) << err();
   EXPECT_EQ(summary()["solutions"].size(), 1u);
+  EXPECT_EQ(summary()["settings"]["p3-violation-schedule"], "none");
+  // The defaults, as the summary records them.
+  o = solve("box-on-tray", "mbts", {"--skeleton", skeleton});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  EXPECT_EQ(summary()["settings"]["p3-violation-schedule"], "20:1,40:0.3,60:0.1");
+  EXPECT_EQ(summary()["settings"]["p3-progress-iterations"], "50");
   for (const char* bad : {"", "20", "20:", ":1", "20:1,", "20:-1", "-3:1", "2x:1", "20:1x"}) {
     o = solve("box-on-tray", "mbts", {"--p3-violation-schedule", bad});
     ASSERT_TRUE(o.exited);
