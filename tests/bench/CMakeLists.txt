@@ -16,6 +16,11 @@ foreach(t ExitCodeTable SuiteFile Parsers Scores ProgressEstimate
                        ENVIRONMENT "CORVID_SHARED_DIR=${CORVID_SHARED_DIR}")
 endforeach()
 
+# scripts/solve-traces.py: the early-stop replay of `corvid solve --trace-levels` results.
+add_test(NAME bench.solve_traces
+         COMMAND ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solve_traces.py)
+set_tests_properties(bench.solve_traces PROPERTIES TIMEOUT 60)
+
 # `corvid bench` hands over to the harness.
 if(TARGET corvid)
   add_test(NAME bench.cli

@@ -109,19 +109,30 @@ TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
   expectVerified(*r.solutions[0].trajectory, ps.dir);
 }
 
+/// p4's grasp of the ball with the right arm, which cannot reach it.
+pathopt::Skeleton unreachableGrasp(const Loaded& l) {
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  return sk;
+}
+
+BoundJob poseJob(const pathopt::Skeleton& sk) {
+  BoundJob job;
+  job.skeleton = &sk;
+  job.level = pathopt::BoundLevel::kPose;
+  job.seed = 1;
+  return job;
+}
+
 // p4's right arm cannot grasp the ball (out of reach): P1 is infeasible from every start, so
 // the restarts decide its iterations. --p1-restarts 0 keeps one start (plus the curvature
 // fallback); the default adds two perturbed ones.
 TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
   Loaded l = load("rss18/p4");
   const pathopt::PathOptions o = generousLimits();
-  pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
-    sk.steps.push_back(l.task.steps[op]);
-  BoundJob job;
-  job.skeleton = &sk;
-  job.level = pathopt::BoundLevel::kPose;
-  job.seed = 1;
+  const pathopt::Skeleton sk = unreachableGrasp(l);
+  const BoundJob job = poseJob(sk);
   int iterations[2] = {0, 0};
   for (int restarts : {0, 2}) {
     PathoptEvaluator ev(l.scene, l.task, o, restarts);
@@ -150,13 +161,8 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
 // fallback), each from its start point, together as many iterations as the outcome reports.
 TEST(PathoptEvaluator, TracesEverySolverRunOfATracedLevelOnly) {
   Loaded l = load("rss18/p4");
-  pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
-    sk.steps.push_back(l.task.steps[op]);
-  BoundJob job;
-  job.skeleton = &sk;
-  job.level = pathopt::BoundLevel::kPose;
-  job.seed = 1;
+  const pathopt::Skeleton sk = unreachableGrasp(l);
+  const BoundJob job = poseJob(sk);
   const pathopt::PathOptions o = generousLimits();
   BoundOutcome untraced = PathoptEvaluator(l.scene, l.task, o, 2, 0b110).makeWorker()->evaluate(job);
   EXPECT_TRUE(untraced.traces.empty());

@@ -34,24 +34,8 @@ Problem rosenbrock(std::function<void()> wait = {}) {
   return p;
 }
 
-class BothHessians : public ::testing::TestWithParam<HessianMode> {};
-
-TEST_P(BothHessians, RosenbrockReachesMinimum) {
-  Problem p = rosenbrock();
-  SolverOptions o;
-  o.hessian = GetParam();
-  o.tolerance = 1e-10;
-  o.acceptableTolerance = 1e-10;
-  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
-  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
-  EXPECT_NEAR(r.x[0], 1.0, 1e-5);
-  EXPECT_NEAR(r.x[1], 1.0, 1e-5);
-  EXPECT_LT(r.cost, 1e-10);
-  EXPECT_GT(r.iterations, 0);
-}
-
-TEST_P(BothHessians, EqualityConstrainedProjection) {
-  // min (x-2)^2 + (y-1)^2  s.t.  x + y = 1  ->  (1, 0), cost 2.
+// min (x-2)^2 + (y-1)^2  s.t.  x + y = 1  ->  (1, 0), cost 2.
+Problem projectionOntoLine() {
   Problem p;
   p.addVariables("x", 2);
   p.addTerm(makeTerm("dist", 2, {0, 1},
@@ -70,6 +54,27 @@ TEST_P(BothHessians, EqualityConstrainedProjection) {
                        j(0, 1) = 1;
                      }),
             TermKind::kEquality);
+  return p;
+}
+
+class BothHessians : public ::testing::TestWithParam<HessianMode> {};
+
+TEST_P(BothHessians, RosenbrockReachesMinimum) {
+  Problem p = rosenbrock();
+  SolverOptions o;
+  o.hessian = GetParam();
+  o.tolerance = 1e-10;
+  o.acceptableTolerance = 1e-10;
+  SolverResult r = solve(p, Eigen::Vector2d(-1.2, 1.0), o);
+  ASSERT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+  EXPECT_NEAR(r.x[0], 1.0, 1e-5);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-5);
+  EXPECT_LT(r.cost, 1e-10);
+  EXPECT_GT(r.iterations, 0);
+}
+
+TEST_P(BothHessians, EqualityConstrainedProjection) {
+  Problem p = projectionOntoLine();
   SolverOptions o;
   o.hessian = GetParam();
   SolverResult r = solve(p, Eigen::Vector2d(0, 0), o);
@@ -204,26 +209,8 @@ TEST(Solver, InconsistentEqualityIsInfeasible) {
 }
 
 TEST(Solver, IterationObserverSeesEveryIterationFromTheStart) {
-  // x + y = 1 from (0, 0): the start violates the line by 1; a Newton step on this
-  // quadratic program lands on it.
-  Problem p;
-  p.addVariables("x", 2);
-  p.addTerm(makeTerm("dist", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] - 2;
-                       v[1] = x[1] - 1;
-                       j(0, 0) = 1;
-                       j(1, 1) = 1;
-                     },
-                     {{0, 0}, {1, 1}}),
-            TermKind::kCost);
-  p.addTerm(makeTerm("line", 1, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] + x[1] - 1;
-                       j(0, 0) = 1;
-                       j(0, 1) = 1;
-                     }),
-            TermKind::kEquality);
+  // From (0, 0): the start violates the line by 1.
+  Problem p = projectionOntoLine();
   std::vector<IterationInfo> seen;
   SolverOptions o;
   o.iterationObserver = [&seen](const IterationInfo& i) { seen.push_back(i); };
