@@ -28,6 +28,26 @@ Number SysTime() { return 0.0; }
 }  // namespace Ipopt
 #endif
 
+#ifdef CORVID_MUMPS_SKIP_SAVE_SIZE
+#include <cstdint>
+
+// MUMPS 5.5 works out, on every call (each factorisation and each solve), how large a file
+// its save feature (JOB = 7) would write: a walk over its whole instance structure that
+// compares field names as Fortran strings. The sizes only fill RINFO(7:8), RINFOG(17:18)
+// and KEEP8(55:58), which Ipopt never reads; nothing here saves a MUMPS instance. libdmumps
+// calls the routine through its PLT, so this definition in the executable takes its place.
+// Measured (corvid_bench_pathopt, same binary with and without): P1 3.70 -> 2.75 ms, P2
+// 9.25 -> 7.36 ms, P3 5-6 % faster, identical iterates (docs/pathopt.md, session 10).
+// CMake defines the macro only where libdmumps_seq has this routine
+// (CORVID_MUMPS_SKIP_SAVE_SIZE).
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void* /*id*/,
+                                                                     std::int64_t* fileSize,
+                                                                     std::int64_t* structSize) {
+  *fileSize = 0;
+  *structSize = 0;
+}
+#endif
+
 namespace corvid::optim {
 
 double threadCpuSeconds() {

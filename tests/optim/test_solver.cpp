@@ -6,6 +6,14 @@
 #include <thread>
 #include <vector>
 
+#ifdef CORVID_MUMPS_SKIP_SAVE_SIZE
+#include <dlfcn.h>
+
+#include <cstdint>
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t*,
+                                                                     std::int64_t*);
+#endif
+
 #include "lambda_term.hpp"
 #include "optim/finite_difference.hpp"
 #include "optim/solver.hpp"
@@ -379,6 +387,21 @@ TEST(CycleDamping, StopsGaussNewtonAlternatingAroundALargeResidualMinimum) {
                                           << ", damped " << b.briefReport();
   }
 }
+
+#ifdef CORVID_MUMPS_SKIP_SAVE_SIZE
+// The process resolves MUMPS' save-size routine to corvid's definition (solver.cpp), which
+// is what libdmumps' calls bind to: the speed-up is in effect, and MUMPS still solves (every
+// test above).
+TEST(Mumps, SaveSizeRoutineIsTheProcessOwn) {
+  void* bound = dlsym(RTLD_DEFAULT, "__dmumps_save_restore_MOD_dmumps_compute_memory_save");
+  ASSERT_NE(bound, nullptr) << dlerror();
+  EXPECT_EQ(bound, reinterpret_cast<void*>(&__dmumps_save_restore_MOD_dmumps_compute_memory_save));
+  std::int64_t file = -1, structure = -1;
+  __dmumps_save_restore_MOD_dmumps_compute_memory_save(nullptr, &file, &structure);
+  EXPECT_EQ(file, 0);
+  EXPECT_EQ(structure, 0);
+}
+#endif
 
 TEST(IpoptOptions, AreAppliedByTypeAndRejectedWhenUnknownOrMalformed) {
   SolverOptions o;
