@@ -180,8 +180,8 @@ int run(int argc, char** argv) {
               "evaluated together, P2/P3 in parallel batches ordered by bound cost",
               1, 1000);
   args.option("parallel", &parallel,
-              "how bound solves run in parallel: child processes (safe with Ipopt's MUMPS, "
-              "which is not thread-safe) or threads",
+              "how bound solves run in parallel: child processes, or threads (Ipopt's MUMPS "
+              "is not thread-safe: its solves then take turns)",
               {"processes", "threads"});
   args.option("domains-dir", &domainsDir, "where domains/physical.pddl lives (short form)");
   args.option("skeleton", &skeletonText,

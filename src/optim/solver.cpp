@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <time.h>
 
@@ -257,8 +258,15 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
     }
   }
 
+  // Sequential MUMPS keeps state in module variables (its load balancing, DMUMPS_LOAD): two
+  // factorisations in two threads of one process crash it. Solves in threads therefore take
+  // turns; parallel solves need processes (lgp::SearchOptions::processes, the default).
+  static std::mutex mumpsMutex;
+  std::unique_lock<std::mutex> turn(mumpsMutex, std::defer_lock);
+  if (options.linearSolver == "mumps") turn.lock();
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  if (turn.owns_lock()) turn.unlock();
   result.status = mapStatus(status, nlp->timedOut());
   result.message = statusMessage(status);
   if (status == Ipopt::User_Requested_Stop && nlp->stalled()) {

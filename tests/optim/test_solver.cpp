@@ -403,6 +403,59 @@ TEST(Mumps, SaveSizeRoutineIsTheProcessOwn) {
 }
 #endif
 
+// Pairs of points on lines, chained by a smoothness cost: 800 variables, a KKT system big
+// enough that factorisations in parallel threads overlap.
+Problem lineChain(int pairs) {
+  Problem p;
+  p.addVariables("x", 2 * pairs);
+  for (int i = 0; i < pairs; ++i) {
+    const int a = 2 * i, b = 2 * i + 1;  // x is the whole point; Jacobian columns are the term's
+    p.addTerm(makeTerm("line", 1, {a, b},
+                       [a, b](const Eigen::VectorXd& x, auto v, auto j) {
+                         v[0] = x[a] + 2 * x[b] - 1;
+                         j(0, 0) = 1;
+                         j(0, 1) = 2;
+                       }),
+              TermKind::kEquality);
+    if (i + 1 < pairs)
+      p.addTerm(makeTerm("chain", 2, {2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3},
+                         [a, b, i](const Eigen::VectorXd& x, auto v, auto j) {
+                           v[0] = x[a + 2] - x[a] - 0.01 * (i % 7);
+                           v[1] = x[b + 2] - x[b];
+                           j(0, 0) = -1;
+                           j(0, 2) = 1;
+                           j(1, 1) = -1;
+                           j(1, 3) = 1;
+                         },
+                         {{0, 0}, {0, 2}, {1, 1}, {1, 3}}),
+                TermKind::kCost);
+  }
+  return p;
+}
+
+// Sequential MUMPS is not thread-safe (module state; concurrent factorisations crashed a
+// search run with --parallel threads). solve() lets MUMPS solves take turns: from several
+// threads at once they all converge to the result of the same solve run alone.
+TEST(Solver, MumpsSolvesFromParallelThreadsTakeTurns) {
+  const Problem p = lineChain(400);
+  Eigen::VectorXd x0(800);
+  for (int k = 0; k < 800; ++k) x0[k] = 0.6 + 0.001 * (k % 13);
+  const SolverResult alone = solve(p, x0);
+  ASSERT_EQ(alone.status, SolverStatus::kConverged) << alone.fullReport();
+  std::vector<SolverResult> results(64);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t k = t; k < results.size(); k += 4) results[k] = solve(p, x0);
+    });
+  for (auto& th : threads) th.join();
+  for (const auto& r : results) {
+    EXPECT_EQ(r.status, SolverStatus::kConverged) << r.fullReport();
+    EXPECT_EQ(r.iterations, alone.iterations);
+    EXPECT_EQ(r.cost, alone.cost);
+  }
+}
+
 TEST(IpoptOptions, AreAppliedByTypeAndRejectedWhenUnknownOrMalformed) {
   SolverOptions o;
   o.ipoptOptions = {{"max_iter", "2"}};
