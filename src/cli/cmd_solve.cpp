@@ -14,6 +14,7 @@
 #include "lgp/lgp_task.hpp"
 #include "lgp/mbts.hpp"
 #include "lgp/results.hpp"
+#include "lgp/trajectory.hpp"
 #ifdef CORVID_LGP_HAVE_STREAMS
 #include "lgp/stream_search.hpp"
 #include "planners/ipc/external_planner.hpp"
@@ -115,7 +116,7 @@ int run(int argc, char** argv) {
   int poseRestarts = 0;
 #endif
   long long seed = 1;
-  bool quiet = false, noCollisions = false, noGeneralise = false, omplInit = false;
+  bool quiet = false, boundPaths = false, noCollisions = false, noGeneralise = false, omplInit = false;
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false;
@@ -187,6 +188,10 @@ int run(int argc, char** argv) {
   args.option("skeleton", &skeletonText,
               "evaluate this skeleton at P1-P3 instead of searching, e.g. \"(grasp gripperR "
               "stick) (push stickTip redBall table) (grasp gripperL redBall)\"");
+  args.flag("bound-paths", &boundPaths,
+            "with --skeleton: also write the path of every level solved, feasible or not, "
+            "to DIR/P1.json, DIR/P2.json, DIR/P3.json (trajectory format; P1 and P2 are their "
+            "keyframes, with \"times\"): what to look at when a skeleton fails");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
   args.flag("ompl-init", &omplInit,
             "start P3 from robot motions made collision-free with OMPL RRTConnect "
@@ -239,6 +244,8 @@ int run(int argc, char** argv) {
   if (planner == "mbts" && args.given("lookahead"))
     throw UsageError("--lookahead applies to skeletons from a task planner (--planner "
                      "external:... or a classical planner spec), not to mbts");
+  if (boundPaths && skeletonText.empty())
+    throw UsageError("--bound-paths writes the bounds of a --skeleton evaluation; give --skeleton");
   if (planner != "mbts" && !skeletonText.empty())
     throw UsageError("--skeleton evaluates one given skeleton; do not combine it with --planner");
   if (outDir.empty()) outDir = (fs::path("results") / name).string();
@@ -299,7 +306,7 @@ int run(int argc, char** argv) {
   po.seed = static_cast<unsigned>(seed);
   std::string bad = po.validate();
   if (!bad.empty()) throw UsageError(bad);
-  lgp::PathoptEvaluator evaluator(scene, lgpTask, po, poseRestarts, traceLevels);
+  lgp::PathoptEvaluator evaluator(scene, lgpTask, po, poseRestarts, traceLevels, boundPaths);
 
   lgp::SearchOptions so;
   so.timeLimit = timeLimit;
@@ -340,13 +347,22 @@ int run(int argc, char** argv) {
   if (!skeletonText.empty()) {
     auto ops = lgp::parseSkeleton(lgpTask, skeletonText);
     bool goal = false;
-    result = lgp::evaluateSkeleton(lgpTask, evaluator, ops, so.seed, timeLimit, &goal);
+    std::vector<lgp::BoundOutcome> outcomes;
+    result = lgp::evaluateSkeleton(lgpTask, evaluator, ops, so.seed, timeLimit, &goal, &outcomes);
+    for (std::size_t k = 0; k < outcomes.size(); ++k)
+      if (boundPaths && outcomes[k].trajectory)
+        writeFileAtomic((fs::path(outDir) / ("P" + std::to_string(k + 1) + ".json")).string(),
+                        lgp::trajectoryToJson(*outcomes[k].trajectory));
     if (!goal) std::fprintf(stderr, "note: the skeleton does not reach the goal symbolically\n");
-    for (const auto& rec : result.records)
+    for (const auto& rec : result.records) {
       std::fprintf(stderr, "P%d %s cost %.4g violation %.3g/%.3g, %d iterations, %.3f s (%s)\n",
                    rec.level, rec.feasible ? "feasible" : "INFEASIBLE", rec.cost,
                    rec.eqViolation, rec.ineqViolation, rec.iterations, rec.seconds,
                    rec.status.c_str());
+      // Every start the bound made: which contact side or restart got where.
+      if (rec.attempts.size() > 1)
+        for (const auto& line : rec.attempts) std::fprintf(stderr, "    %s\n", line.c_str());
+    }
     if (!result.solutions.empty()) onSolution(result, 0);
   } else if (planner == "mbts") {
     result = lgp::solveMbts(lgpTask, evaluator, so, onSolution);

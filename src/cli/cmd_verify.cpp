@@ -40,6 +40,10 @@ int run(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
 
   lgp::Trajectory t = lgp::parseTrajectory(readFile(file), file);
+  if (!t.times.empty())
+    throw InputError(SourceLocation{file, 0, 0},
+                     "a keyframe path (it has \"times\": a P1 or P2 bound written by --bound-paths); "
+                     "verify checks evenly sliced paths such as solution-K/trajectory.json");
   auto checks = lgp::verifyTrajectory(t, tol);
   bool ok = true;
   for (const auto& c : checks) {

@@ -30,10 +30,22 @@ nlohmann::json checkedTrajectory(const std::string& text, const std::string& fil
     throw fail("expected \"format\": \"corvid-trajectory/1\"");
   if (!j.contains("slices") || !j["slices"].is_number_integer() || j["slices"].get<int>() < 1)
     throw fail("expected \"slices\": a positive whole number");
-  if (!j.contains("dt") || !j["dt"].is_number() || j["dt"].get<double>() <= 0)
+  const auto slices = j["slices"].get<std::size_t>();
+  // A keyframe path (a bound's, `corvid solve --bound-paths`) gives each slice's time instead
+  // of a time step.
+  const bool keyframes = j.contains("times");
+  if (keyframes) {
+    const auto& times = j["times"];
+    bool ok = times.is_array() && times.size() == slices;
+    for (std::size_t k = 0; ok && k < times.size(); ++k)
+      ok = times[k].is_number() && (k == 0 || times[k].get<double>() >= times[k - 1].get<double>());
+    if (!ok) throw fail("expected \"times\": one non-decreasing time per slice (" +
+                        std::to_string(slices) + ")");
+  }
+  if (!j.contains("dt") || !j["dt"].is_number() || j["dt"].get<double>() < 0 ||
+      (!keyframes && j["dt"].get<double>() == 0))
     throw fail("expected \"dt\": a positive number of seconds");
   if (!j.contains("frames") || !j["frames"].is_array()) throw fail("expected a \"frames\" list");
-  const auto slices = j["slices"].get<std::size_t>();
   for (const auto& f : j["frames"]) {
     std::string name = f.value("name", "?");
     if (!f.contains("poses") || !f["poses"].is_array() || f["poses"].size() != slices)

@@ -58,6 +58,7 @@ BoundRecord boundRecord(int node, const pathopt::Skeleton& sk, int level, const 
   r.time = time;
   r.status = o.status;
   r.traces = o.traces;
+  r.attempts = o.attempts;
   return r;
 }
 

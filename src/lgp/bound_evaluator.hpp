@@ -30,7 +30,8 @@ struct BoundOutcome {
   int iterations = 0;
   double seconds = 0;      ///< wall time of the solve
   std::string status;      ///< e.g. "converged", "infeasible", "time-limit", "error: ..."
-  /// The path as a user file; set for feasible P3 outcomes.
+  /// The path as a user file; set for feasible P3 outcomes (and for every outcome when the
+  /// evaluator was asked for bound paths).
   std::shared_ptr<const Trajectory> trajectory;
   /// Evaluator-specific data handed to the next level of the same node (e.g. the P2
   /// keyframes that initialise P3).
@@ -40,6 +41,9 @@ struct BoundOutcome {
   bool moreStarts = false;
   /// Every solver run of the bound in order, when the evaluator was asked to trace its level.
   std::vector<SolveTrace> traces;
+  /// The starts the evaluator made for this bound, one line each, in order (for the path
+  /// optimisation: pathopt::BoundResult::attempts).
+  std::vector<std::string> attempts;
 };
 
 /// How much of its multi-start effort an evaluator spends on a job. The search evaluates a

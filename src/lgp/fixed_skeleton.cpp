@@ -54,7 +54,8 @@ std::vector<task::OperatorId> parseSkeleton(const LgpTask& task, const std::stri
 
 SearchResult evaluateSkeleton(const LgpTask& task, const BoundEvaluator& evaluator,
                               const std::vector<task::OperatorId>& ops, std::uint64_t seed,
-                              double timeLimit, bool* reachesGoal) {
+                              double timeLimit, bool* reachesGoal,
+                              std::vector<BoundOutcome>* outcomes) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -85,6 +86,7 @@ SearchResult evaluateSkeleton(const LgpTask& task, const BoundEvaluator& evaluat
     job.timeLimit = std::max(0.0, timeLimit - elapsed());
     BoundOutcome o = worker->evaluate(job);
     addBoundRecord(r, boundRecord(0, sk, li + 1, o, elapsed()));
+    if (outcomes) outcomes->push_back(o);
     if (!o.feasible) break;
     costs[li] = o.cost;
     if (li == 2) {

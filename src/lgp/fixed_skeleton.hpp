@@ -19,9 +19,10 @@ std::vector<task::OperatorId> parseSkeleton(const LgpTask& task, const std::stri
 
 /// Evaluates P1-P3 of `ops`. The result has one record per level solved and, when P3 is
 /// feasible, one solution. `reachesGoal` (optional) tells whether the skeleton reaches the
-/// symbolic goal.
+/// symbolic goal; `outcomes` (optional) receives every level's outcome, in order.
 SearchResult evaluateSkeleton(const LgpTask& task, const BoundEvaluator& evaluator,
                               const std::vector<task::OperatorId>& ops, std::uint64_t seed,
-                              double timeLimit, bool* reachesGoal = nullptr);
+                              double timeLimit, bool* reachesGoal = nullptr,
+                              std::vector<BoundOutcome>* outcomes = nullptr);
 
 }  // namespace corvid::lgp

@@ -88,6 +88,7 @@ struct BoundRecord {
   double started = -1;   ///< wall seconds since the start when the job started (-1: unknown)
   double finished = -1;  ///< ... when its outcome arrived (before the merge; -1: unknown)
   std::vector<SolveTrace> traces;  ///< the outcome's solver traces (empty unless traced)
+  std::vector<std::string> attempts;  ///< the outcome's starts (BoundOutcome::attempts)
 };
 
 struct Solution {

@@ -43,6 +43,7 @@ std::string outcomeToText(const BoundOutcome& o) {
             {"status", o.status}, {"moreStarts", o.moreStarts}};
   if (o.trajectory) j["trajectory"] = trajectoryToJson(*o.trajectory);
   if (!o.traces.empty()) j["traces"] = tracesToJson(o.traces);
+  if (!o.attempts.empty()) j["attempts"] = o.attempts;
   return j.dump();
 }
 
@@ -58,6 +59,7 @@ BoundOutcome outcomeFromText(const std::string& text) {
   o.status = j.at("status").get<std::string>();
   o.moreStarts = j.value("moreStarts", false);
   if (j.contains("traces")) o.traces = tracesFromJson(j.at("traces"));
+  if (j.contains("attempts")) o.attempts = j.at("attempts").get<std::vector<std::string>>();
   if (j.contains("trajectory"))
     o.trajectory = std::make_shared<Trajectory>(
         parseTrajectory(j.at("trajectory").get<std::string>(), "child process"));

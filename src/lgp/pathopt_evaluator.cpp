@@ -13,12 +13,14 @@ namespace {
 class PathoptWorker : public BoundWorker {
  public:
   PathoptWorker(const geometry::Scene& scene, const LgpTask& task,
-                const pathopt::PathOptions& options, int poseRestarts, unsigned traceLevels)
+                const pathopt::PathOptions& options, int poseRestarts, unsigned traceLevels,
+                bool boundPaths)
       : scene_(scene),
         task_(task),
         options_(options),
         poseRestarts_(poseRestarts),
-        traceLevels_(traceLevels) {}
+        traceLevels_(traceLevels),
+        boundPaths_(boundPaths) {}
 
   BoundOutcome evaluate(const BoundJob& job) override {
     pathopt::PathOptions o = options_;
@@ -51,6 +53,7 @@ class PathoptWorker : public BoundWorker {
         pathopt::solveBound(scene_, *job.skeleton, job.level, o, init));
     BoundOutcome out;
     out.traces = std::move(traces);
+    out.attempts = r->attempts;
     out.feasible = r->feasible;
     out.cost = r->cost;
     out.eqViolation = r->equalityViolation;
@@ -69,9 +72,10 @@ class PathoptWorker : public BoundWorker {
         out.status += " " + r->worstTerms[i].first + v;
       }
     }
-    if (job.level == pathopt::BoundLevel::kPath && r->feasible) {
+    if (boundPaths_ || (job.level == pathopt::BoundLevel::kPath && r->feasible))
       out.trajectory = std::make_shared<Trajectory>(
           makeTrajectory(scene_, *job.skeleton, *r, task_, o.gravity));
+    if (job.level == pathopt::BoundLevel::kPath && r->feasible) {
       // A solution must pass `corvid verify`: the checks a user runs on the file alone
       // (free flight, rigidity, slides, momentum, interpenetration, the goal). A path that
       // satisfies the program within its tolerance but not these is not a solution.
@@ -80,7 +84,7 @@ class PathoptWorker : public BoundWorker {
         if (!c.ok()) failed += (failed.empty() ? "" : ", ") + c.name + " " + c.where;
       if (!failed.empty()) {
         out.feasible = false;
-        out.trajectory.reset();
+        if (!boundPaths_) out.trajectory.reset();
         out.status = "verify-failed: " + failed;
       }
     }
@@ -101,21 +105,24 @@ class PathoptWorker : public BoundWorker {
   pathopt::PathOptions options_;
   int poseRestarts_;
   unsigned traceLevels_;
+  bool boundPaths_;
 };
 
 }  // namespace
 
 PathoptEvaluator::PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
                                    const pathopt::PathOptions& options, int poseRestarts,
-                                   unsigned traceLevels)
+                                   unsigned traceLevels, bool boundPaths)
     : scene_(scene),
       task_(task),
       options_(options),
       poseRestarts_(poseRestarts),
-      traceLevels_(traceLevels) {}
+      traceLevels_(traceLevels),
+      boundPaths_(boundPaths) {}
 
 std::unique_ptr<BoundWorker> PathoptEvaluator::makeWorker() const {
-  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_, traceLevels_);
+  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_, traceLevels_,
+                                         boundPaths_);
 }
 
 Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,
@@ -124,6 +131,8 @@ Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton&
   t.dt = r.dt;
   t.gravity = {0.0, 0.0, -gravity};
   t.slices = static_cast<int>(r.slices.size());
+  if (r.level != pathopt::BoundLevel::kPath)
+    for (const auto& s : r.slices) t.times.push_back(s.time);
   for (std::size_t k = 0; k < skeleton.steps.size(); ++k) {
     const auto& st = skeleton.steps[k];
     int slice = k < r.switchSlices.size() ? r.switchSlices[k] : -1;

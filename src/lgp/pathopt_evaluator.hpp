@@ -18,10 +18,12 @@ class PathoptEvaluator : public BoundEvaluator {
   /// `scene` and `task` must outlive the evaluator. `options.seed` is replaced per job.
   /// `poseRestarts` >= 0 replaces options.restarts for P1 solves only (-1: as `options`).
   /// `traceLevels`: bit k - 1 set records the solver traces of level-k bounds in their
-  /// outcomes (BoundOutcome::traces).
+  /// outcomes (BoundOutcome::traces). `boundPaths`: every outcome carries its path as a
+  /// trajectory (BoundOutcome::trajectory), feasible or not, at every level; P1 and P2 paths
+  /// are their keyframes, with Trajectory::times. Only feasible P3 outcomes are solutions.
   PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
                    const pathopt::PathOptions& options, int poseRestarts = -1,
-                   unsigned traceLevels = 0);
+                   unsigned traceLevels = 0, bool boundPaths = false);
   std::unique_ptr<BoundWorker> makeWorker() const override;
 
  private:
@@ -30,6 +32,7 @@ class PathoptEvaluator : public BoundEvaluator {
   pathopt::PathOptions options_;
   int poseRestarts_;
   unsigned traceLevels_;
+  bool boundPaths_;
 };
 
 /// The trajectory file of a P3 result: every frame with geometry that is not a robot link

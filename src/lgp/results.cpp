@@ -72,6 +72,7 @@ std::string summaryJson(const SearchResult& r, const SummaryInfo& info, bool fin
     if (e.started >= 0) ev["started"] = e.started;
     if (e.finished >= 0) ev["finished"] = e.finished;
     if (!e.traces.empty()) ev["traces"] = tracesToJson(e.traces);
+    if (!e.attempts.empty()) ev["attempts"] = e.attempts;
     evals.push_back(std::move(ev));
   }
   j["evaluations"] = evals;

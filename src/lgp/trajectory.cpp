@@ -21,6 +21,7 @@ std::string trajectoryToJson(const Trajectory& t) {
   j["dt"] = t.dt;
   j["gravity"] = t.gravity;
   j["slices"] = t.slices;
+  if (!t.times.empty()) j["times"] = t.times;
   json sk = json::array();
   for (const auto& s : t.skeleton) {
     json e = {{"action", s.action}, {"args", s.args}, {"slice", s.slice}};
@@ -80,6 +81,14 @@ Trajectory parseTrajectory(const std::string& text, const std::string& file) {
     t.dt = j.at("dt").get<double>();
     t.gravity = j.at("gravity").get<std::array<double, 3>>();
     t.slices = j.at("slices").get<int>();
+    if (j.contains("times")) {
+      t.times = j.at("times").get<std::vector<double>>();
+      if (static_cast<int>(t.times.size()) != t.slices)
+        throw InputError(SourceLocation{file, 0, 0},
+                         "\"times\" has " + std::to_string(t.times.size()) +
+                             " entries, expected one per slice (" + std::to_string(t.slices) +
+                             ")");
+    }
     for (const auto& e : j.at("skeleton")) {
       TrajectorySwitch s;
       s.action = e.at("action").get<std::string>();

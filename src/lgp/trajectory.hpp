@@ -47,6 +47,10 @@ struct TrajectoryGoal {
 
 struct Trajectory {
   double dt = 0.1;                                 ///< seconds per slice
+  /// Optional ("times"): the time of each slice, seconds since the start, for paths whose
+  /// slices are not evenly spaced (the keyframes of a P1 or P2 bound); empty: slice k is at
+  /// k * dt.
+  std::vector<double> times;
   std::array<double, 3> gravity{{0.0, 0.0, -9.81}};  ///< m/s^2
   int slices = 0;
   std::vector<TrajectorySwitch> skeleton;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
@@ -141,10 +142,45 @@ BoundResult resultAt(const PathProblem& pp, const Eigen::VectorXd& x, const Path
   return r;
 }
 
+/// One line of BoundResult::attempts: which start, how it ended.
+std::string attemptLine(const std::string& start, const BoundResult& a) {
+  char head[160];
+  std::snprintf(head, sizeof head, "%s: %s, violation %.3g, %d iterations", start.c_str(),
+                a.feasible ? "feasible" : "infeasible",
+                a.equalityViolation + a.inequalityViolation, a.iterations);
+  std::string line = head;
+  if (!a.feasible && !a.worstTerms.empty()) {
+    line += "; worst:";
+    for (std::size_t i = 0; i < a.worstTerms.size() && i < 3; ++i) {
+      char v[32];
+      std::snprintf(v, sizeof v, " %.3g", a.worstTerms[i].second);
+      line += " " + a.worstTerms[i].first + v;
+    }
+  }
+  return line;
+}
+
+BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skeleton,
+                             BoundLevel level, const PathOptions& options,
+                             const PathProblem* coarse, const Eigen::VectorXd* coarseX,
+                             double timeLimit, std::vector<std::string>& attempts);
+
 /// Builds and solves one level; on an infeasible end, retries with the other Hessian.
+/// BoundResult::attempts lists every start made, in order.
 BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,
                        const PathOptions& options, const PathProblem* coarse,
                        const Eigen::VectorXd* coarseX, double timeLimit) {
+  std::vector<std::string> attempts;
+  BoundResult r =
+      solveLevelStarts(scene, skeleton, level, options, coarse, coarseX, timeLimit, attempts);
+  r.attempts.insert(r.attempts.begin(), attempts.begin(), attempts.end());
+  return r;
+}
+
+BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skeleton,
+                             BoundLevel level, const PathOptions& options,
+                             const PathProblem* coarse, const Eigen::VectorXd* coarseX,
+                             double timeLimit, std::vector<std::string>& attempts) {
   const double cpu0 = optim::threadCpuSeconds();
   PathProblem pp(scene, skeleton, level, options, coarse, coarseX);
   Eigen::VectorXd x0 = pp.initialGuess();
@@ -168,6 +204,7 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   } else {
     r = solveBuilt(pp, x0, options, timeLimit);
     r.message += init;
+    attempts.push_back(attemptLine("plain start", r));
   }
   // Budgets are CPU seconds of this thread, like the solver's limit: how a bound ends does
   // not depend on the machine's load.
@@ -213,6 +250,9 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       const PathProblem& freeProblem = narrower ? *own : pp;
       BoundResult ra = solveBuilt(freeProblem, xg, so, timeLimit > 0 ? timeLimit - used() : 0);
       total += ra.iterations;
+      const std::string side = "contact side " + std::to_string(k) + (endOn ? " end-on" : "");
+      attempts.push_back(attemptLine(side + ", guided", rg));
+      attempts.push_back(attemptLine(side + ", from the guided point", ra));
       // The guided program has the constraints of the free one: a point feasible there is
       // feasible here. The free solve from it can still leave it (its first steps, with
       // fresh multipliers, go far): then the guided point is the answer, costed without
@@ -251,6 +291,7 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
       for (int v : robot) xs[v] += noise(rng);
       BoundResult ra = solveBuilt(pp, xs, options, timeLimit > 0 ? timeLimit - used() : 0);
       total += ra.iterations;
+      attempts.push_back(attemptLine("restart " + std::to_string(a), ra));
       const bool better = ra.feasible || ra.equalityViolation + ra.inequalityViolation <
                                              r.equalityViolation + r.inequalityViolation;
       if (better) {
@@ -270,6 +311,9 @@ BoundResult solveLevel(const geometry::Scene& scene, const Skeleton& skeleton, B
   PathProblem retry(scene, skeleton, level, other, coarse, coarseX);
   BoundResult r2 = solveBuilt(retry, x0, other, timeLimit > 0 ? left : 0);
   r2.message += init;
+  attempts.push_back(attemptLine(std::string("retry with numericCurvature ") +
+                                     (other.numericCurvature ? "on" : "off"),
+                                 r2));
   r2.iterations += r.iterations;
   const double v1 = r.equalityViolation + r.inequalityViolation;
   const double v2 = r2.equalityViolation + r2.inequalityViolation;
@@ -325,6 +369,8 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
             PathProblem again(scene, skeleton, BoundLevel::kPath, op, &from, &fromX, &xs);
             if (resultAt(again, xs, op).feasible) break;
             BoundResult ra = solveBuilt(again, xs, op, left());
+            ra.attempts = rp.attempts;
+            ra.attempts.push_back(attemptLine("collision pairs re-chosen at the solution", ra));
             ra.iterations += rp.iterations;
             ra.message += " (collision pairs re-chosen at the solution)";
             rp = std::move(ra);

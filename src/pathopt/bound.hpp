@@ -76,6 +76,11 @@ struct BoundResult {
   /// "touch:stickTip-redBall@12", summed violation), worst first, at most five: what a
   /// puzzle author looks at when a skeleton they expected to work is infeasible.
   std::vector<std::pair<std::string, double>> worstTerms;
+  /// Every start the solve made, in order, one line each (which start, feasible or not,
+  /// violation, iterations, worst rows): the plain start, contact sides (the guided solve and
+  /// the solve from its point), restarts, the curvature retry; for P3 those of the path
+  /// solve (not of the P2 that started it).
+  std::vector<std::string> attempts;
 
   /// Decision variables and the slice layout behind them, so a P3 solve can be initialised
   /// from this P2 result (opaque to callers).

@@ -285,6 +285,53 @@ TEST_F(SolveCli, P3StopFlagsReachThePathSolvesOnly) {
   EXPECT_EQ(o.exitCode, 2) << err();
 }
 
+// --bound-paths: every level's path is written, feasible or not, P1 and P2 as keyframes with
+// their times; the summary lists every start a bound made.
+TEST_F(SolveCli, BoundPathsWriteEveryLevelSolvedAndTheStartsAreListed) {
+  auto o = solve("box-on-tray", "mbts",
+                 {"--skeleton", "(grasp gripperR box) (place gripperR box tray)", "--bound-paths"});
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  const json p1 = json::parse(slurp(out() / "P1.json"));
+  const json p2 = json::parse(slurp(out() / "P2.json"));
+  const json p3 = json::parse(slurp(out() / "P3.json"));
+  EXPECT_EQ(p1["format"], "corvid-trajectory/1");
+  // P2: two keyframes per action, just before and just after each switch.
+  ASSERT_EQ(p2["slices"], 4);
+  ASSERT_EQ(p2["times"].size(), 4u);
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_GT(p2["times"][k], p2["times"][k - 1]);
+  EXPECT_EQ(p1["times"].size(), p1["slices"].get<std::size_t>());
+  EXPECT_FALSE(p3.contains("times"));  // evenly spaced: slice k at k dt
+  // The feasible path is the solution's.
+  const json sol = json::parse(slurp(out() / "solution-1" / "trajectory.json"));
+  EXPECT_EQ(p3["frames"], sol["frames"]);
+  for (const auto& e : summary()["evaluations"]) {
+    ASSERT_TRUE(e.contains("attempts")) << e.dump();
+    EXPECT_EQ(e["attempts"][0].get<std::string>().rfind("plain start: feasible", 0), 0u) << e.dump();
+  }
+
+  // An unreachable box: P1 fails after its plain start and every restart, and only P1.json
+  // is written.
+  fs::remove_all(out());
+  o = solve("far-box", "mbts", {"--skeleton", "(grasp gripperR farBox)", "--bound-paths"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_TRUE(fs::exists(out() / "P1.json"));
+  EXPECT_FALSE(fs::exists(out() / "P2.json"));
+  const json s = summary();
+  ASSERT_EQ(s["evaluations"].size(), 1u);
+  const json& attempts = s["evaluations"][0]["attempts"];
+  ASSERT_GE(attempts.size(), 3u) << attempts.dump();
+  EXPECT_EQ(attempts[0].get<std::string>().rfind("plain start: infeasible", 0), 0u);
+  EXPECT_EQ(attempts[1].get<std::string>().rfind("restart 1: infeasible", 0), 0u);
+  EXPECT_NE(err().find("restart 2: infeasible"), std::string::npos) << err();
+  EXPECT_NE(json::parse(slurp(out() / "P1.json"))["violation"]["eq"].get<double>(), 0.0);
+
+  o = solve("box-on-tray", "mbts", {"--bound-paths"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("--bound-paths"), std::string::npos) << err();
+}
+
 TEST_F(SolveCli, TheSearchOrderFlagsReachTheSummaryAndTheGoalDistanceIsCounted) {
   auto o = solve("box-on-tray", "mbts", {"--one-pass-p2", "--no-expand-all", "--p1-share", "0.5"});
   ASSERT_TRUE(o.exited);

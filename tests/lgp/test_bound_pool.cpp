@@ -137,7 +137,7 @@ TEST(BoundPool, CountsTheCpuOfRunningChildren) {
   EXPECT_EQ(pool.runningCpuSeconds(), 0.0) << "nothing runs any more";
 }
 
-TEST(OutcomePipe, OutcomeTextKeepsTraces) {
+TEST(OutcomePipe, OutcomeTextKeepsTracesAndAttempts) {
   BoundOutcome o;
   o.feasible = true;
   o.iterations = 3;
@@ -149,6 +149,9 @@ TEST(OutcomePipe, OutcomeTextKeepsTraces) {
   EXPECT_EQ(back.traces[0].objective, o.traces[0].objective);
   EXPECT_EQ(back.traces[1].objective, o.traces[1].objective);
   EXPECT_TRUE(outcomeFromText(outcomeToText(BoundOutcome{})).traces.empty());
+  o.attempts = {"plain start: infeasible, violation 0.5, 30 iterations", "restart 1: feasible"};
+  EXPECT_EQ(outcomeFromText(outcomeToText(o)).attempts, o.attempts);
+  EXPECT_TRUE(outcomeFromText(outcomeToText(BoundOutcome{})).attempts.empty());
 }
 
 TEST(OutcomePipe, FramesSurviveSplitReads) {

@@ -178,6 +178,13 @@ TEST(PathoptEvaluator, TracesEverySolverRunOfATracedLevelOnly) {
   }
   EXPECT_EQ(iterations, r.iterations);
   EXPECT_EQ(untraced.iterations, r.iterations);  // observing changes nothing
+  // One attempt line per solver run, in the same order, with the run's iterations.
+  ASSERT_EQ(r.attempts.size(), r.traces.size());
+  EXPECT_EQ(r.attempts.front().rfind("plain start: infeasible", 0), 0u) << r.attempts.front();
+  for (std::size_t k = 0; k < r.attempts.size(); ++k) {
+    const std::string its = ", " + std::to_string(r.traces[k].violation.size() - 1) + " iterations";
+    EXPECT_NE(r.attempts[k].find(its), std::string::npos) << r.attempts[k];
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(All, Puzzle,

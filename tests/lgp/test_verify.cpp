@@ -239,5 +239,22 @@ TEST(Verify, JsonRoundTrip) {
   EXPECT_THROW(parseTrajectory("{\"format\": \"other\"}", "x.json"), InputError);
 }
 
+// Keyframe paths (a P1 or P2 bound) carry the time of each slice; it must be one per slice.
+TEST(Verify, SliceTimesRoundTripAndMustMatchTheSlices) {
+  Trajectory t = throwAndLand();
+  EXPECT_EQ(trajectoryToJson(t).find("\"times\""), std::string::npos);
+  for (int k = 0; k < t.slices; ++k) t.times.push_back(0.5 * k * k);
+  const std::string text = trajectoryToJson(t);
+  EXPECT_EQ(parseTrajectory(text, "mem.json").times, t.times);
+  t.times.pop_back();
+  try {
+    parseTrajectory(trajectoryToJson(t), "short.json");
+    FAIL() << "a times list one short must not parse";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("short.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one per slice"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace corvid::lgp

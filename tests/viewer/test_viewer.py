@@ -42,6 +42,12 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
                   "--virtual-time-budget=1000"]
 
 
+def keyframe_times(slices):
+    """Uneven slice times, as a P2 bound's keyframes have: 0.25 s apart, with a 1.25 s gap
+    between slices 11 and 12."""
+    return [0.25 * k + (1.0 if k >= 12 else 0.0) for k in range(slices)]
+
+
 def make_gallery(run):
     with open(FIXTURE) as f:
         traj = json.load(f)
@@ -75,7 +81,18 @@ class Viewer(unittest.TestCase):
         cls.real_page = os.path.join(cls.dir, "p4.html")
         cls.real_view = subprocess.run([corvid(), "view", REAL, "-o", cls.real_page],
                                        capture_output=True, text=True, timeout=60)
+        with open(FIXTURE) as f:
+            keyed = json.load(f)
+        keyed["times"] = keyframe_times(keyed["slices"])
+        keyed["dt"] = 0.0
+        cls.keyed_file = os.path.join(cls.dir, "P2.json")
+        with open(cls.keyed_file, "w") as f:
+            json.dump(keyed, f)
+        cls.keyed_page = os.path.join(cls.dir, "keyframes.html")
+        cls.keyed_view = subprocess.run([corvid(), "view", cls.keyed_file, "-o", cls.keyed_page],
+                                        capture_output=True, text=True, timeout=60)
         sessions = {"early": (cls.page, "t=0.1"), "late": (cls.page, "t=0.9"),
+                    "keyframes": (cls.keyed_page, "t=0.5"),
                     "gallery": (cls.gallery, "s=1&t=0.5"),
                     "p4-early": (cls.real_page, "t=0.2"), "p4-late": (cls.real_page, "t=0.8")}
         with concurrent.futures.ThreadPoolExecutor(3) as pool:
@@ -209,6 +226,14 @@ class Viewer(unittest.TestCase):
         changed = numpy.abs(early[scene] - late[scene]).max(axis=2) > 0.1
         self.assertLess(changed.mean(), 0.08)    # the arm and the ball moved, little else
 
+    def test_keyframes_show_their_own_times(self):
+        """A bound's keyframes (`--bound-paths`): the clock reads the file's times, not
+        slice x dt; halfway (slice 11.5 of 23) lies inside the 1.25 s gap."""
+        self.assertEqual(self.keyed_view.returncode, 0, self.keyed_view.stderr)
+        dom = self.check_page("keyframes", "0.5000", "(sit ball bucket)", "ball: free")
+        self.assertIn("t = 3.38 / 6.75 s · keyframe 12 / 23", dom)
+        self.assertIn("24 keyframes", dom)
+
     def test_gallery_of_a_run(self):
         self.assertEqual(self.gallery_view.returncode, 0, self.gallery_view.stderr)
         self.assertIn("wrote %s (2 trajectories)" % self.gallery, self.gallery_view.stdout)
@@ -235,6 +260,14 @@ class Viewer(unittest.TestCase):
         self.assertEqual(out.returncode, 3)  # kInputError
         self.assertIn("bad.json", out.stderr)
         self.assertIn("frame 'ball': expected 24 poses", out.stderr)
+        with open(FIXTURE) as f:
+            traj = json.load(f)
+        traj["times"] = keyframe_times(traj["slices"])[:-1]
+        with open(bad, "w") as f:
+            json.dump(traj, f)
+        out = subprocess.run([corvid(), "view", bad], capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 3)
+        self.assertIn("expected \"times\": one non-decreasing time per slice (24)", out.stderr)
 
 
 if __name__ == "__main__":

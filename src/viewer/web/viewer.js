@@ -135,7 +135,10 @@ class Viewer {
     this.scene.clear();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.5));
     this.slices = Math.max(1, traj.slices || 1);
-    this.duration = (this.slices - 1) * (traj.dt || 0.1);
+    // A keyframe path (a P1 or P2 bound, `corvid solve --bound-paths`) gives each slice's
+    // time; its slices are not evenly spaced.
+    this.times = Array.isArray(traj.times) && traj.times.length === this.slices ? traj.times : null;
+    this.duration = this.times ? this.times[this.slices - 1] : (this.slices - 1) * (traj.dt || 0.1);
     this.objects = [];
     for (const frame of traj.frames || []) {
       if (!frame.poses || !frame.poses.length) continue;
@@ -341,8 +344,13 @@ class Viewer {
     const last = Math.max(1, this.slices - 1);
     const fraction = this.u / last;
     $('slider').value = String(Math.round(fraction * 1000));
-    const t = fraction * this.duration;
-    $('clock').textContent = `t = ${t.toFixed(2)} / ${this.duration.toFixed(2)} s · slice ${Math.round(this.u)} / ${last}`;
+    let t = fraction * this.duration;
+    if (this.times) {
+      const i = Math.min(Math.floor(this.u), this.slices - 1), j = Math.min(i + 1, this.slices - 1);
+      t = this.times[i] + (this.u - i) * (this.times[j] - this.times[i]);
+    }
+    const unit = this.times ? 'keyframe' : 'slice';
+    $('clock').textContent = `t = ${t.toFixed(2)} / ${this.duration.toFixed(2)} s · ${unit} ${Math.round(this.u)} / ${last}`;
     $('cursor').style.left = (100 * fraction) + '%';
     const k = this.currentStep();
     this.stepEls.forEach((el, i) => el.classList.toggle('current', i === k));
@@ -373,7 +381,8 @@ class Viewer {
     if (!this.playing) return;
     const dt = (now - this.lastTick) / 1000;
     this.lastTick = now;
-    const step = (this.traj.dt || 0.1);
+    // Keyframes play at half a second each: they are poses, not a motion.
+    const step = this.times ? 0.5 : (this.traj.dt || 0.1);
     let u = this.u + dt * this.speed / step;
     if (u >= this.slices - 1) { u = this.slices - 1; this.pause(); }
     this.seek(u);
@@ -388,7 +397,8 @@ function describe(traj) {
   if (typeof v.eq === 'number') parts.push(`violation eq ${v.eq.toExponential(1)} ineq ${(v.ineq || 0).toExponential(1)}`);
   const goal = (traj.goal || []).map((g) => g.literal).filter(Boolean);
   if (goal.length) parts.push('goal ' + goal.join(' '));
-  parts.push(`${traj.slices} slices of ${traj.dt} s`);
+  if (Array.isArray(traj.times) && traj.times.length === traj.slices) parts.push(`${traj.slices} keyframes`);
+  else parts.push(`${traj.slices} slices of ${traj.dt} s`);
   return parts.join(' · ');
 }
 
