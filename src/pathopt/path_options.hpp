@@ -204,8 +204,10 @@ struct PathOptions {
   /// releases a thrown object lies half the release velocity times the phase's duration
   /// beyond the keyframe that starts the phase, as for a swing from rest with constant
   /// acceleration. Without it P2 releases a throw from where the hand picked the object up
-  /// (on the table) at the full flight velocity, which P3 then cannot reach.
-  double throwSwingWeight = 0;
+  /// (on the table) at the full flight velocity, which P3 then cannot reach. On since
+  /// session 11: over the eight puzzles, two seeds, 58 verified solutions against 53 without
+  /// (RSS'18 p2 solved, relay-throw's 12th solution at 18-19 s instead of 30; docs/pathopt.md).
+  double throwSwingWeight = 1000;
   /// P3: after a feasible solve, collision pairs are chosen again near the solution (they
   /// were chosen near the initial guess); where one of the new pairs is violated, P3 is
   /// solved again from the solution, at most this many times.

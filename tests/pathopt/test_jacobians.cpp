@@ -77,7 +77,7 @@ TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
   const Scene scene = armScene(c.spec);
   PathOptions o;
   o.slicesPerPhase = 4;
-  o.throwSwingWeight = 10.0;  // off by default: checked here on the throws' P2s
+  o.throwSwingWeight = 10.0;  // the throws' P2s carry the swing term (any positive weight)
   for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
     PathProblem pp(scene, c.skeleton, level, o);
     const std::string where = std::string(c.name) + " P" + std::to_string(static_cast<int>(level));

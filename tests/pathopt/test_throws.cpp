@@ -64,12 +64,20 @@ TEST(PhysicsThrows, SequenceBoundHoldsAFlyingStrikerThroughTheHitSwitch) {
   EXPECT_LT((r.slices[s[2]].poses[ball].pos - r.slices[s[2] - 1].poses[ball].pos).norm(), 1e-6);
 }
 
+/// testOptions() without P2's throw swing: the P2 and P3-start mechanisms below are pinned
+/// as they were measured, on the keyframes of a throw released from where the ball lay.
+PathOptions noSwing() {
+  PathOptions o = testOptions();
+  o.throwSwingWeight = 0;
+  return o;
+}
+
 TEST(PhysicsThrows, SequenceBoundConservesTheFlyingStrikersMomentum) {
   // P2 knows a flying striker's velocity just before and after the hit from the ballistic
   // arcs through its keyframes; the exchange conserves momentum with them. (Without it P2
   // sent the ball back the way it came after the hit.)
   const ThrowHitSlide c;
-  const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kSequence, testOptions());
+  const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kSequence, noSwing());
   ASSERT_TRUE(r.feasible) << r.briefReport();
   const int a = c.scene.index("ball"), b = c.scene.index("ball2");
   const int s = r.switchSlices[2];
@@ -110,10 +118,11 @@ TEST(PhysicsThrows, AThrownObjectMayNotPassThroughTheTableItWasPickedUpFrom) {
 /// Horizontal release velocity mismatch of the P3 start: |v(last held slice) - v(first
 /// flight slice)| over the flight's horizontal speed. (A release upwards, as here, swings only
 /// horizontally: from below, the ball picked up from the table would pass through it.)
-double releaseMismatch(bool windUp) {
+double releaseMismatch(bool windUp, double swingWeight = 0) {
   const ThrowHitSlide c;
   PathOptions o = testOptions();
   o.throwWindUp = windUp;
+  o.throwSwingWeight = swingWeight;
   PathProblem coarse(c.scene, c.skeleton, BoundLevel::kSequence, o);
   const optim::SolverResult sr = optim::solve(coarse.problem(), coarse.initialGuess(), o.solver);
   EXPECT_EQ(sr.status, optim::SolverStatus::kConverged);
@@ -139,6 +148,11 @@ TEST(PhysicsThrows, PathStartSwingsTheThrownObjectToItsFlightVelocity) {
   // which five joints cannot do along the whole swing; the two-arm robot's seven can).
   EXPECT_GT(releaseMismatch(false), 0.9);
   EXPECT_LT(releaseMismatch(true), 0.65) << "with the swing";
+  // P2's throw swing (the default weight) moves the release keyframe ahead of the pick-up
+  // along the flight: the interpolated start alone is then nearer the flight's velocity.
+  const double w = PathOptions().throwSwingWeight;
+  ASSERT_GT(w, 0.0);
+  EXPECT_LT(releaseMismatch(false, w), 0.8) << "P2's swing, no wind-up";
 }
 
 /// Inequality violation of the collision terms of pp at x.
@@ -211,7 +225,7 @@ TEST(PhysicsThrows, FullPathStartsFromACoarserPath) {
   const ThrowHitSlide c;
   const Scene& scene = c.scene;
   const Skeleton& sk = c.skeleton;
-  PathOptions o = testOptions();
+  PathOptions o = noSwing();
   PathProblem p2(scene, sk, BoundLevel::kSequence, o);
   const optim::SolverResult s2 = optim::solve(p2.problem(), p2.initialGuess(), o.solver);
   ASSERT_EQ(s2.status, optim::SolverStatus::kConverged);
@@ -248,6 +262,37 @@ TEST(PhysicsThrows, FullPathStartsFromACoarserPath) {
   EXPECT_NE(r.message.find("from a path of 4 slices per phase"), std::string::npos) << r.message;
 }
 
+// With P2's throw swing (the default weight) the throw-hit-slide P2 releases the ball ahead
+// of where it lay, and from it the path is feasible and conserves momentum in the table
+// plane. This P3 is one the violation schedule cuts (violation 8.3 at iteration 20, limit 1):
+// over the puzzles the schedule cut 3 of 37 feasible P3 runs with the swing on, and saved
+// 46 % of the failing ones' iterations (docs/pathopt.md, "Session 11"), so the test clears it.
+TEST(PhysicsThrows, ThrowHitSlideWithTheSwingIsFeasibleAndConservesMomentum) {
+  const ThrowHitSlide c;
+  PathOptions o = testOptions();
+  ASSERT_GT(o.throwSwingWeight, 0.0);
+  o.pathViolationSchedule.clear();
+  const BoundResult p2 = solveBound(c.scene, c.skeleton, BoundLevel::kSequence, o);
+  ASSERT_TRUE(p2.feasible) << p2.briefReport();
+  const int ball = c.scene.index("ball"), b = c.scene.index("ball2");
+  const int grasp = p2.switchSlices[0], release = p2.switchSlices[1];
+  const Eigen::Vector3d swing =
+      p2.slices[release].poses[ball].pos - p2.slices[grasp].poses[ball].pos;
+  EXPECT_GT(swing.norm(), 0.05) << "P2 releases the throw where it was picked up";
+  const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kPath, o, &p2);
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int s = r.switchSlices[2];
+  auto dv = [&](int f) {
+    const auto p = [&](int t) { return r.slices[t].poses[f].pos; };
+    return Eigen::Vector3d((p(s) - 2 * p(s - 1) + p(s - 2)) / r.dt);
+  };
+  Eigen::Vector3d momentum = c.scene.frame(ball).mass * dv(ball) + c.scene.frame(b).mass * dv(b);
+  momentum.z() = 0;  // the table takes the vertical part of the slide's exchange
+  const Eigen::Vector3d struck = dv(b);
+  ASSERT_GT(struck.head<2>().norm(), 0.05) << "ball2 must be struck";
+  EXPECT_LT(momentum.norm(), 1e-3 * c.scene.frame(b).mass * struck.norm());
+}
+
 // P2's throw swing: one cost term per throw, linear in the thrown object's keyframe
 // positions with the coefficients of a constant-acceleration swing from rest: moving the
 // flight's next keyframe by d changes it by -sqrt(w) T_h / (2 T_f) d.
@@ -281,7 +326,7 @@ TEST(PhysicsThrows, SequenceBoundPricesTheSwingOfAThrow) {
   const Eigen::VectorXd x0 = pp.initialGuess();
   const Eigen::Vector3d dv = value(moved(pp, x0, "ball", release + 1, d)) - value(x0);
   EXPECT_LT((dv + 2.0 * k * d).norm(), 1e-9) << dv.transpose();
-  // Off by default, and not in P3 (whose slices carry the swing themselves).
+  // Off at weight 0, and not in P3 (whose slices carry the swing themselves).
   for (const auto& [level, w] : {std::pair{BoundLevel::kSequence, 0.0}, {BoundLevel::kPath, 4.0}}) {
     PathOptions q = testOptions();
     q.throwSwingWeight = w;
