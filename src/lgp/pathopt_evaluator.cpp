@@ -12,27 +12,19 @@ namespace {
 
 class PathoptWorker : public BoundWorker {
  public:
-  PathoptWorker(const geometry::Scene& scene, const LgpTask& task,
-                const pathopt::PathOptions& options, int poseRestarts, unsigned traceLevels,
-                bool boundPaths)
-      : scene_(scene),
-        task_(task),
-        options_(options),
-        poseRestarts_(poseRestarts),
-        traceLevels_(traceLevels),
-        boundPaths_(boundPaths) {}
+  explicit PathoptWorker(const PathoptEvaluator::Settings& settings) : s_(settings) {}
 
   BoundOutcome evaluate(const BoundJob& job) override {
-    pathopt::PathOptions o = options_;
+    pathopt::PathOptions o = s_.options;
     o.seed = static_cast<unsigned>(job.seed & 0xffffffffu);
     if (job.timeLimit > 0) o.timeLimit = std::min(o.timeLimit, job.timeLimit);
-    if (job.level == pathopt::BoundLevel::kPose && poseRestarts_ >= 0) o.restarts = poseRestarts_;
+    if (job.level == pathopt::BoundLevel::kPose && s_.poseRestarts >= 0) o.restarts = s_.poseRestarts;
     if (job.level != pathopt::BoundLevel::kPath)
       o.starts = job.effort == BoundEffort::kFirst  ? pathopt::PathOptions::Starts::kFirst
                  : job.effort == BoundEffort::kRest ? pathopt::PathOptions::Starts::kRest
                                                     : pathopt::PathOptions::Starts::kAll;
     std::vector<SolveTrace> traces;
-    if (traceLevels_ & (1u << (static_cast<unsigned>(job.level) - 1))) {
+    if (s_.traceLevels & (1u << (static_cast<unsigned>(job.level) - 1))) {
       // One entry per iteration: leaving the restoration phase, Ipopt reports its last
       // iteration again in regular mode, and that report is kept.
       o.solver.iterationObserver = [&traces](const optim::IterationInfo& it) {
@@ -50,7 +42,7 @@ class PathoptWorker : public BoundWorker {
     if (job.level == pathopt::BoundLevel::kPath && job.previous && job.previous->warmStart)
       init = static_cast<const pathopt::BoundResult*>(job.previous->warmStart.get());
     auto r = std::make_shared<pathopt::BoundResult>(
-        pathopt::solveBound(scene_, *job.skeleton, job.level, o, init));
+        pathopt::solveBound(s_.scene, *job.skeleton, job.level, o, init));
     BoundOutcome out;
     out.traces = std::move(traces);
     out.attempts = r->attempts;
@@ -72,9 +64,9 @@ class PathoptWorker : public BoundWorker {
         out.status += " " + r->worstTerms[i].first + v;
       }
     }
-    if (boundPaths_ || (job.level == pathopt::BoundLevel::kPath && r->feasible))
+    if (s_.boundPaths || (job.level == pathopt::BoundLevel::kPath && r->feasible))
       out.trajectory = std::make_shared<Trajectory>(
-          makeTrajectory(scene_, *job.skeleton, *r, task_, o.gravity));
+          makeTrajectory(s_.scene, *job.skeleton, *r, s_.task, o.gravity));
     if (job.level == pathopt::BoundLevel::kPath && r->feasible) {
       // A solution must pass `corvid verify`: the checks a user runs on the file alone
       // (free flight, rigidity, slides, momentum, interpenetration, the goal). A path that
@@ -84,7 +76,7 @@ class PathoptWorker : public BoundWorker {
         if (!c.ok()) failed += (failed.empty() ? "" : ", ") + c.name + " " + c.where;
       if (!failed.empty()) {
         out.feasible = false;
-        if (!boundPaths_) out.trajectory.reset();
+        if (!s_.boundPaths) out.trajectory.reset();
         out.status = "verify-failed: " + failed;
       }
     }
@@ -100,12 +92,7 @@ class PathoptWorker : public BoundWorker {
   }
 
  private:
-  const geometry::Scene& scene_;
-  const LgpTask& task_;
-  pathopt::PathOptions options_;
-  int poseRestarts_;
-  unsigned traceLevels_;
-  bool boundPaths_;
+  const PathoptEvaluator::Settings s_;
 };
 
 }  // namespace
@@ -113,16 +100,10 @@ class PathoptWorker : public BoundWorker {
 PathoptEvaluator::PathoptEvaluator(const geometry::Scene& scene, const LgpTask& task,
                                    const pathopt::PathOptions& options, int poseRestarts,
                                    unsigned traceLevels, bool boundPaths)
-    : scene_(scene),
-      task_(task),
-      options_(options),
-      poseRestarts_(poseRestarts),
-      traceLevels_(traceLevels),
-      boundPaths_(boundPaths) {}
+    : settings_{scene, task, options, poseRestarts, traceLevels, boundPaths} {}
 
 std::unique_ptr<BoundWorker> PathoptEvaluator::makeWorker() const {
-  return std::make_unique<PathoptWorker>(scene_, task_, options_, poseRestarts_, traceLevels_,
-                                         boundPaths_);
+  return std::make_unique<PathoptWorker>(settings_);
 }
 
 Trajectory makeTrajectory(const geometry::Scene& scene, const pathopt::Skeleton& skeleton,

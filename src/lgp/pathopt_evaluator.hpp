@@ -26,13 +26,18 @@ class PathoptEvaluator : public BoundEvaluator {
                    unsigned traceLevels = 0, bool boundPaths = false);
   std::unique_ptr<BoundWorker> makeWorker() const override;
 
+  /// The constructor's arguments, as every worker copies them.
+  struct Settings {
+    const geometry::Scene& scene;
+    const LgpTask& task;
+    pathopt::PathOptions options;
+    int poseRestarts;
+    unsigned traceLevels;
+    bool boundPaths;
+  };
+
  private:
-  const geometry::Scene& scene_;
-  const LgpTask& task_;
-  pathopt::PathOptions options_;
-  int poseRestarts_;
-  unsigned traceLevels_;
-  bool boundPaths_;
+  Settings settings_;
 };
 
 /// The trajectory file of a P3 result: every frame with geometry that is not a robot link
