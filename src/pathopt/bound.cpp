@@ -360,7 +360,7 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
         // Collision pairs were chosen near the initial guess; a path that went elsewhere (a
         // struck ball sliding another way, a forearm swung into the table) can meet pairs
         // the program does not have. Add those near the solution and, where one is violated,
-        // solve again from there.
+        // solve again from there (and, failing that, from the guess).
         auto recheck = [&](BoundResult& rp, const PathOptions& op, const PathProblem& from,
                            const Eigen::VectorXd& fromX) {
           for (int round = 0; round < op.collisionRechecks && rp.feasible && op.collisionAvoidance;
@@ -372,6 +372,20 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
             ra.attempts = rp.attempts;
             ra.attempts.push_back(attemptLine("collision pairs re-chosen at the solution", ra));
             ra.iterations += rp.iterations;
+            if (!ra.feasible) {
+              // The repair stalls where the solution went deep into a pair it did not have
+              // (a thrown ball through the table); from the guess, the solve has the pair
+              // from its first iteration.
+              BoundResult rg = solveBuilt(again, again.initialGuess(), op, left());
+              ra.attempts.push_back(
+                  attemptLine("collision pairs re-chosen at the solution, from the guess", rg));
+              ra.iterations += rg.iterations;
+              if (rg.feasible) {
+                rg.attempts = std::move(ra.attempts);
+                rg.iterations = ra.iterations;
+                ra = std::move(rg);
+              }
+            }
             ra.message += " (collision pairs re-chosen at the solution)";
             rp = std::move(ra);
           }

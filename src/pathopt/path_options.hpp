@@ -50,7 +50,10 @@ struct PathOptions {
   // --- constraints ---------------------------------------------------------------------
   bool collisionAvoidance = true;  ///< signed distance >= collisionMargin for pairs not meant to touch
   double collisionMargin = 0.0;    ///< m
-  /// Pairs enter the program when their distance at the initial guess is below this (m).
+  /// Pairs enter the program at a slice when their distance at the initial guess is below
+  /// this (m): the broad phase's boxes propose them, the exact distance decides (until
+  /// session 12 the boxes alone did, and 65 % of the rows of the grasp-place benchmark were
+  /// pairs farther apart, such as two links of the idle arm 0.25-0.64 m apart).
   double collisionCandidateDistance = 0.15;
   /// Smooth P3 (off by default: see docs/pathopt.md, "Corner rows, the rest term and the
   /// warm-start bound push"). In P3, pairs of shapes whose cores both have corners (boxes,
@@ -210,7 +213,12 @@ struct PathOptions {
   double throwSwingWeight = 1000;
   /// P3: after a feasible solve, collision pairs are chosen again near the solution (they
   /// were chosen near the initial guess); where one of the new pairs is violated, P3 is
-  /// solved again from the solution, at most this many times.
+  /// solved again from the solution with both sets of pairs and, if that fails, from the
+  /// initial guess with them, at most this many times. The second start (session 12): the
+  /// repair from a solution whose thrown ball is in the table often stalls, while the solve
+  /// from the guess that knows the pair from its first iteration goes around it (over the
+  /// eight puzzles, seed 1, 60 s: 30 verified solutions against 28 without; RSS'18 p4
+  /// reaches 12; docs/pathopt.md, "Session 12").
   int collisionRechecks = 2;
   /// P3 coarse to fine: when > 0 (and below slicesPerPhase), P3 is first solved with this
   /// many slices per phase (at most coarsePathIterations Ipopt iterations, no fallbacks);

@@ -515,23 +515,31 @@ void PathProblem::Impl::addCollisionTerms() {
       if (m.parent >= 0) mark(f, m.parent);
       if (m.pusher >= 0) mark(f, m.pusher);
     }
-    auto pairs = bp.candidatePairs(options.collisionCandidateDistance);
+    // The broad phase's boxes overlap within the candidate distance for pairs whose shapes
+    // are much farther apart (two links of the idle arm, 0.25-0.34 m apart): only pairs
+    // whose distance is below it get a row (on the grasp-place benchmark at 20 slices per
+    // phase, 474 of 1360 rows; docs/pathopt.md, "Session 12").
+    const double near = options.collisionCandidateDistance;
+    auto wanted = [&](const geometry::SceneState& at, int a, int b) {
+      const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
+      if (touching.count({std::min(ra, rb), std::max(ra, rb)})) return false;
+      if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) return false;
+      return collision::frameDistance(at, a, b).distance < near;
+    };
+    std::set<std::pair<int, int>> pairs;
+    for (auto [a, b] : bp.candidatePairs(near))
+      if (wanted(st, a, b)) pairs.insert({a, b});
     if (collisionsAlsoAt) {
       // A solution that left the guess's neighbourhood (a struck ball sliding elsewhere)
       // meets pairs the guess did not have near.
-      const std::set<std::pair<int, int>> seen(pairs.begin(), pairs.end());
+      const auto& at = ctx->state(t, *collisionsAlsoAt);
       collision::BroadPhase other(cfg);
-      other.update(ctx->state(t, *collisionsAlsoAt));
-      for (auto p : other.candidatePairs(options.collisionCandidateDistance))
-        if (!seen.count(p)) pairs.push_back(p);
+      other.update(at);
+      for (auto [a, b] : other.candidatePairs(near))
+        if (!pairs.count({a, b}) && wanted(at, a, b)) pairs.insert({a, b});
     }
     const auto& st0 = ctx->state(t, x0);
-    for (auto [a, b] : pairs) {
-      const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
-      if (touching.count({std::min(ra, rb), std::max(ra, rb)})) continue;
-      if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) continue;
-      addCollisionPair(t, st0, a, b);
-    }
+    for (auto [a, b] : pairs) addCollisionPair(t, st0, a, b);
   }
 }
 

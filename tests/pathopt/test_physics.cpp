@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "collision/signed_distance.hpp"
 #include "io/scene_loader.hpp"
 #include "pathopt/bound.hpp"
@@ -124,6 +126,45 @@ TEST(Physics, SequenceBoundChecksTheImpulseDirectionFromKeyframes) {
   EXPECT_LT(move.normalized().cross(n.normalized()).norm(), 1e-3)
       << "move " << move.transpose() << " normal " << d.normal.transpose();
   EXPECT_LT(move.dot(n), 0.0);
+}
+
+/// The held ball pushes the second ball along a straight line on the table, then sets it
+/// down. The push rows of the model (seed Table I): the pushed ball moves on a line, touches
+/// the pusher, and the contact normal has no horizontal component across the line and none
+/// against it (the pusher is behind, or above with the default cone of pi/2). The always-run
+/// push solved at P3 (RSS'18 p1's designed push, pinned to the session 8 settings, stopped
+/// being P3-feasible with session 12's collision pairs; it stays among the puzzle tests).
+TEST(Physics, HeldBallPushesTheOtherAlongAStraightLine) {
+  SceneSpec spec;
+  spec.secondBall = true;
+  const Scene scene = armScene(spec);
+  const Skeleton sk{{grasp("gripper", "ball"), push("ball", "ball2", "table"),
+                     place("gripper", "ball", "table")}};
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int a = scene.index("ball"), b = scene.index("ball2");
+  const int start = r.switchSlices[1], end = r.switchSlices[2];
+  const Eigen::Vector3d line = pos(r, end, b) - pos(r, start, b);
+  ASSERT_GT(line.norm(), 0.02) << "the pushed ball must move";
+  const Eigen::Vector3d d = line.normalized();
+  EXPECT_LT(std::abs(d.z()), 1e-6) << "on the table";
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(d);
+  int behind = 0;
+  for (int t = start; t < end; ++t) {
+    EXPECT_EQ(r.slices[t].modes[b], "push:table") << "slice " << t;
+    const Eigen::Vector3d off = pos(r, t, b) - pos(r, start, b);
+    EXPECT_LT((off - off.dot(d) * d).norm(), 1e-4) << "straight line, slice " << t;
+    // normal from the pusher to the pushed ball
+    const auto c = collision::shapeDistance(scene.frame(b).shape, r.slices[t].poses[b],
+                                            scene.frame(a).shape, r.slices[t].poses[a]);
+    EXPECT_NEAR(c.distance, 0.0, 1e-4) << "touching, slice " << t;
+    EXPECT_LT(std::abs(c.normal.dot(across)), 1e-3) << "normal across the line, slice " << t;
+    EXPECT_GT(c.normal.dot(d), -1e-3) << "pusher ahead of the ball, slice " << t;
+    if (c.normal.dot(d) > std::cos(M_PI / 4)) ++behind;
+  }
+  // Measured: the pusher starts on top of the ball (normal straight down) and comes round
+  // behind it; 7 of the 10 push slices have the normal within 45 degrees of d.
+  EXPECT_GE(behind, 5);
 }
 
 TEST(Physics, GraspAndPlaceIsFeasibleAndRestsOnTheTray) {
