@@ -15,10 +15,14 @@
 //                       warm-start bound push; off by default because they lose puzzle
 //                       solutions); _SmoothDifferences the same on _Differences;
 //   _Ompl               P3 from the OMPL initialisation; _Undamped no cycle damping at all.
+// BM_P3_GraspPlaceVaried: the default P3 from five robot postures near the scene's.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "io/scene_loader.hpp"
 #include "pathopt/bound.hpp"
@@ -105,6 +109,57 @@ void run(benchmark::State& state, BoundLevel level, Variant v, int slices) {
   state.counters["cost"] = r.cost;
   state.counters["violation"] = r.equalityViolation + r.inequalityViolation;
 }
+
+// The same grasp and place from kStarts robot postures near the scene's (every hinge moved by
+// N(0, 0.05^2) rad, fixed seeds, clipped to its limits): a P3's iteration count jumps with
+// small changes to its program (docs/pathopt.md, "Session 12": 27 to 120 iterations for the
+// same solve with other collision rows), so one start can mislead. The time is the sum over
+// the starts; counters give the mean iterations and how many were feasible.
+constexpr int kStarts = 5;
+
+const std::vector<corvid::geometry::Scene>& variedScenes() {
+  static const std::vector<corvid::geometry::Scene> scenes = [] {
+    std::vector<corvid::geometry::Scene> out;
+    const std::vector<std::string> names = scene().qNames();
+    const Eigen::VectorXd lo = scene().qLower(), hi = scene().qUpper();
+    for (int k = 0; k < kStarts; ++k) {
+      corvid::geometry::Scene s = scene();
+      Eigen::VectorXd q = s.q0();
+      std::mt19937 rng(static_cast<unsigned>(1000 + k));
+      std::normal_distribution<double> noise(0.0, 0.05);
+      for (int i = 0; i < q.size(); ++i)
+        if (names[static_cast<size_t>(i)].find('#') == std::string::npos)
+          q[i] = std::clamp(q[i] + noise(rng), lo[i], hi[i]);
+      s.setQ0(q);
+      out.push_back(std::move(s));
+    }
+    return out;
+  }();
+  return scenes;
+}
+
+void BM_P3_GraspPlaceVaried(benchmark::State& state) {
+  const Skeleton sk = graspPlace();
+  const PathOptions o = options(Variant::kDefault, static_cast<int>(state.range(0)));
+  std::vector<BoundResult> p2;
+  for (const auto& s : variedScenes())
+    p2.push_back(corvid::pathopt::solveBound(s, sk, BoundLevel::kSequence, o));
+  double iterations = 0, feasible = 0;
+  int solves = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < p2.size(); ++k) {
+      const BoundResult r =
+          corvid::pathopt::solveBound(variedScenes()[k], sk, BoundLevel::kPath, o, &p2[k]);
+      iterations += r.iterations;
+      feasible += r.feasible ? 1 : 0;
+      ++solves;
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["iterations"] = iterations / std::max(1, solves);
+  state.counters["feasible"] = feasible / std::max(1, solves) * kStarts;
+}
+BENCHMARK(BM_P3_GraspPlaceVaried)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 // One benchmark per bound level of a variant: P1 and P2 at 20 slices per phase (which only
 // P2's keyframe times depend on), P3 at the slices per phase of the argument.
