@@ -496,12 +496,21 @@ void PathProblem::Impl::addCollisionTerms() {
       const int s = layout.switchSlice[j];
       if (s < 0 || t < s - 1 - window || t > s + window) continue;
       for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
-      if (t < s - 1 || t > s) continue;
+      // What held a switched object (the gripper of a place or a throw) stays exempt one
+      // slice longer in P3. While held, the object may overlap the robot (a grasp only puts
+      // the gripper point inside it); at 12.5 ms per slice (40 per phase) a hand at rest
+      // could not leave a placed box in one slice: three of five nearby postures of the
+      // grasp-place benchmark ended at the iteration limit (docs/pathopt.md, "Session 12").
+      if (t < s - 1 || t > s + window) continue;
       for (int f : model.switchedFrames[j]) {
         const FrameMode& m = model.modes[j + 1][f];
+        const FrameMode& before = model.modes[j][f];
+        if (t > s) {
+          if (before.parent >= 0) mark(f, before.parent);
+          continue;
+        }
         if (m.parent >= 0) mark(f, m.parent);
         if (m.pusher >= 0) mark(f, m.pusher);
-        const FrameMode& before = model.modes[j][f];
         if (before.parent >= 0) mark(f, before.parent);
         // What it rested on in the scene only while it still rests there as loaded: a stick
         // picked up from the table and thrown later must not pass through the table then.

@@ -40,8 +40,8 @@ Loaded load(const std::string& dir) {
 
 /// Whether a puzzle's solves run (the search, and the hand-written skeleton alone). RSS'18
 /// p1's push ran in every suite until session 12, with the settings of
-/// p1HandWrittenOptions(); with the collision pairs chosen by exact distance its P3 ends at
-/// the iteration limit (the stick slipping in the hand by 5e-4 per slice), so it is opt-in
+/// p1HandWrittenOptions(); with session 12's collision rows its P3 ends at the iteration
+/// limit (push alignment and the stick's hold at the push's end, 6e-3), so it is opt-in
 /// like the others, and Physics.HeldBallPushesTheOtherAlongAStraightLine keeps a push
 /// solved at P3 in every run.
 bool enabled(const std::string& dir) {

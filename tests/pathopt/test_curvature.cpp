@@ -491,7 +491,9 @@ TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
   const BoundResult p3 = solveBound(scene, sk, BoundLevel::kPath, o, &p2);
   ASSERT_TRUE(p3.feasible) << p3.briefReport();
   EXPECT_LT(p3.iterations, 150) << p3.briefReport();
-  EXPECT_NEAR(p3.cost, 151.0, 0.5);
+  // 151.0 until session 12; with the released box exempt from the hand one slice longer the
+  // hand leaves it on a cheaper path (89 iterations).
+  EXPECT_NEAR(p3.cost, 148.8, 0.5);
 }
 
 }  // namespace

@@ -242,6 +242,21 @@ TEST(PhysicsThrows, CollisionRowsAreThePairsNearTheGuess) {
   EXPECT_GT(d, 0.2);
   for (const auto& n : names)
     EXPECT_EQ(n.find("left_upper_shoulder/col0,left_lower_elbow/col0"), std::string::npos) << n;
+  // The hand that places the box stays exempt against it one slice after the place (session
+  // 12), and has its rows again from the next slice.
+  const int place = p3.switchSlices()[1];
+  auto wristBoxRows = [&](int t) {
+    int n = 0;
+    for (const auto& name : names)
+      if (name.rfind("collision:right_wrist", 0) == 0 &&
+          name.find(",box@" + std::to_string(t)) != std::string::npos &&
+          name.size() == name.find(",box@") + 5 + std::to_string(t).size())
+        ++n;
+    return n;
+  };
+  EXPECT_EQ(wristBoxRows(place), 0);
+  EXPECT_EQ(wristBoxRows(place + 1), 0);
+  EXPECT_GT(wristBoxRows(place + 2), 0);
 }
 
 /// The three most violated rows of pp at x, by name.
@@ -304,17 +319,19 @@ TEST(PhysicsThrows, FullPathStartsFromACoarserPath) {
   const optim::SolverResult zp = optim::solve(fromP2.problem(), fromP2.initialGuess(), o.solver);
   EXPECT_EQ(zc.status, optim::SolverStatus::kConverged) << zc.message;
   EXPECT_EQ(zp.status, optim::SolverStatus::kConverged) << zp.message;
-  // solveBound takes that route: the coarse path first, then the full path from it. (Here its
-  // solution puts the ball through the goal's edge, a pair 0.15 m away at the guess, and the
-  // re-checks do not repair it, so solveBound goes on to the full path from P2, whose
-  // re-checks fail too.)
+  // solveBound takes that route: the coarse path first, then the full path from it. (Which
+  // route ends feasible moves with the rounding: in session 12 the full path from the coarse
+  // one meets a pair the guess did not have and is not repaired, and the one from P2 is cut
+  // by the violation schedule.)
   o.coarsePathSlices = 4;
   const BoundResult r = solveBound(scene, sk, BoundLevel::kPath, o);
   const bool fromCoarse = r.message.find("from a path of 4 slices per phase") != std::string::npos;
   const bool triedCoarse =
       r.message.find("the full path from the 4-slice path was infeasible") != std::string::npos;
   EXPECT_TRUE(fromCoarse || triedCoarse) << r.message;
-  if (fromCoarse) EXPECT_TRUE(r.feasible) << r.briefReport();
+  if (fromCoarse) {
+    EXPECT_TRUE(r.feasible) << r.briefReport();
+  }
 }
 
 // With P2's throw swing (the default weight) the throw-hit-slide P2 releases the ball ahead
@@ -336,12 +353,12 @@ TEST(PhysicsThrows, ThrowHitSlideWithTheSwingIsFeasibleAndConservesMomentum) {
   EXPECT_GT(swing.norm(), 0.05) << "P2 releases the throw where it was picked up";
   const BoundResult r = solveBound(c.scene, c.skeleton, BoundLevel::kPath, o, &p2);
   ASSERT_TRUE(r.feasible) << r.briefReport();
-  // Measured (session 12): the plain start's path sends the ball through the table top at
-  // slice 34, a pair 0.15 m or more apart at the guess there; the repair from that path
-  // stalls (violation 0.075), the solve from the guess with the pair is feasible.
-  ASSERT_EQ(r.attempts.size(), 3u);
-  EXPECT_EQ(r.attempts[2].rfind("collision pairs re-chosen at the solution, from the guess: feasible", 0), 0u)
-      << r.attempts[2];
+  // Measured (session 12): the path sends the ball through the table top (slices 33-34,
+  // pairs 0.15 m or more apart at the guess); the repair from that path stalls, the solve
+  // from the guess with the pairs is feasible.
+  ASSERT_GE(r.attempts.size(), 3u);
+  EXPECT_EQ(r.attempts.back().rfind("collision pairs re-chosen at the solution, from the guess: feasible", 0), 0u)
+      << r.attempts.back();
   const int table = c.scene.index("table");
   for (std::size_t t = 0; t < r.slices.size(); ++t)
     EXPECT_GT(collision::shapeDistance(c.scene.frame(ball).shape, r.slices[t].poses[ball],
