@@ -119,7 +119,7 @@ int run(int argc, char** argv) {
   bool quiet = false, boundPaths = false, noCollisions = false, noGeneralise = false, omplInit = false;
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
-  bool noLongCycleDamping = false, smoothPath = false;
+  bool noLongCycleDamping = false, smoothPath = false, noKeepFeasible = false;
   std::string curvature = "exact", traceLevelsText;
   std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
   int p3ProgressIterations = pathopt::PathOptions().pathProgressIterations;
@@ -204,6 +204,9 @@ int run(int argc, char** argv) {
   args.flag("no-long-cycle-damping", &noLongCycleDamping,
             "damp two-step cycles only, not longer ones (optim::SolverOptions::"
             "longCycleDamping, on by default)");
+  args.flag("no-keep-feasible", &noKeepFeasible,
+            "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
+            "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
   args.flag("smooth-path", &smoothPath,
             "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
@@ -295,6 +298,7 @@ int run(int argc, char** argv) {
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;
+  po.keepFeasibleIterate = !noKeepFeasible;
   po.solver.progressIterations = progressIterations;
   po.pathProgressIterations = p3ProgressIterations;
   po.pathViolationSchedule = p3Schedule;

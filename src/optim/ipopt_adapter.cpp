@@ -336,6 +336,15 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
                                          Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                          Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  // The last evaluated point is the accepted iterate (see stallSumOk).
+  if (options_.keepFeasibleSum > 0 && evalOk_ && eval_.objective < keptObjective_) {
+    const Violation v = violation(eval_);
+    if (v.equalitySum + v.inequalitySum <= options_.keepFeasibleSum) {
+      keptX_ = cachedX_;
+      keptObjective_ = eval_.objective;
+      keptIteration_ = iter;
+    }
+  }
   if (options_.iterationObserver) {
     IterationInfo info;
     info.iteration = iter;

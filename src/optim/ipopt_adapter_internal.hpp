@@ -60,6 +60,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool hasFinal() const { return hasFinal_; }
   const Eigen::VectorXd& finalX() const { return finalX_; }
   const Multipliers& finalMultipliers() const { return finalMult_; }
+  /// SolverOptions::keepFeasibleSum: the best iterate within it, and its iteration (-1: none).
+  const Eigen::VectorXd& keptX() const { return keptX_; }
+  int keptIteration() const { return keptIteration_; }
 
  private:
   bool update(const Ipopt::Number* x);
@@ -107,6 +110,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   std::vector<double> violationHistory_;  // inf_pr of consecutive regular-mode iterations
   std::vector<double> objectiveHistory_;  // objective of consecutive feasible iterations
   int iterations_ = 0;
+  Eigen::VectorXd keptX_;
+  double keptObjective_ = std::numeric_limits<double>::infinity();
+  int keptIteration_ = -1;
   bool hasFinal_ = false;
   Eigen::VectorXd finalX_;
   Multipliers finalMult_;

@@ -3,6 +3,8 @@
 #include <IpIpoptApplication.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <time.h>
@@ -286,7 +288,9 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
     result.x = nlp->finalX();
     result.multipliers = nlp->finalMultipliers();
   }
-  if (result.x.allFinite()) {
+  auto evaluateAt = [&](const Eigen::VectorXd& x) {
+    result.x = x;
+    if (!result.x.allFinite()) return false;
     Evaluation e;
     try {
       problem.evaluate(result.x, e);
@@ -295,6 +299,24 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
     } catch (const std::exception& ex) {
       result.status = SolverStatus::kNumericalFailure;
       result.message += std::string("; final evaluation failed: ") + ex.what();
+      return false;
+    }
+    return true;
+  };
+  const bool finalOk = evaluateAt(result.x);
+  if (options.keepFeasibleSum > 0 && nlp->keptIteration() >= 0 &&
+      (!finalOk ||
+       result.violation.equalitySum + result.violation.inequalitySum > options.keepFeasibleSum)) {
+    const double left = finalOk ? result.violation.equalitySum + result.violation.inequalitySum
+                                : std::numeric_limits<double>::quiet_NaN();
+    if (evaluateAt(nlp->keptX())) {
+      char note[160];
+      std::snprintf(note, sizeof note,
+                    "feasible iterate kept (iteration %d; the solve ended %s at violation %.3g)",
+                    nlp->keptIteration(), result.message.c_str(), left);
+      result.status = SolverStatus::kConverged;
+      result.message = note;
+      result.multipliers = Multipliers();
     }
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

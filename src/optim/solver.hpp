@@ -62,6 +62,14 @@ struct SolverOptions {
   /// stallConstraintTolerance over many rows (a held object's relative pose over every slice
   /// of a phase) can still sum to more than a caller's feasibility tolerance.
   double stallViolationSum = 0;
+  /// When positive: remember the iterate with the lowest objective among those whose summed
+  /// violation (as stallViolationSum) is at most this, and return it when the solve ends at
+  /// a point whose summed violation is above it (message "feasible iterate kept"). Ipopt can
+  /// pass a feasible point and leave it for a lower objective, then lose feasibility where
+  /// a distance's normal turns (the p1 hook push's P1: summed violation 1e-6 at iteration
+  /// 21 of 74, 0.93 at the end). The kept point has no multipliers (result.multipliers is
+  /// empty). 0 disables.
+  double keepFeasibleSum = 0;
   /// Give up, reporting local infeasibility ("violation stalled"), once the smallest
   /// constraint violation (inf_pr) of the last progressIterations iterations is above
   /// progressViolation and not below progressFactor times the smallest one before them. For

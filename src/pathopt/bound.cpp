@@ -103,6 +103,8 @@ BoundResult solveBuilt(const PathProblem& pp, const Eigen::VectorXd& x0, const P
   // A stalled solve counts as converged only where the bound would be feasible.
   if (so.stallIterations > 0 && so.stallViolationSum <= 0)
     so.stallViolationSum = 0.5 * o.feasibilityTolerance;
+  if (o.keepFeasibleIterate && so.keepFeasibleSum <= 0)
+    so.keepFeasibleSum = 0.5 * o.feasibilityTolerance;
   if (pp.level() == BoundLevel::kPose) so.maxIterations = std::min(so.maxIterations, o.poseMaxIterations);
   if (pp.level() == BoundLevel::kPath) {
     if (o.pathProgressIterations >= 0) so.progressIterations = o.pathProgressIterations;

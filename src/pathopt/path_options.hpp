@@ -87,6 +87,9 @@ struct PathOptions {
   bool pathToRest = false;
   /// A bound is feasible when its total violation (sum |h| + sum max(0, g)) is below this.
   double feasibilityTolerance = 1e-3;
+  /// Every bound solve keeps its best iterate within half the feasibility tolerance and
+  /// returns it when it ends farther off (optim::SolverOptions::keepFeasibleSum).
+  bool keepFeasibleIterate = true;
   /// Limit per bound solve in CPU seconds of the solving thread (P3 with its P2
   /// initialisation counts once; restarts and fallbacks share it): outcomes do not depend
   /// on the machine's load. BoundResult::seconds reports wall time.

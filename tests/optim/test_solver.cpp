@@ -267,6 +267,51 @@ TEST(Solver, EarlyStopsEndAnUnreachableSolveWhereTheirRuleSays) {
   EXPECT_EQ(solve(p, x0, schedule).status, SolverStatus::kInvalidProblem);
 }
 
+// min (x - 3)^2 + y^2 on the unit circle, from (0, 1) on it: Ipopt's first step runs along
+// the tangent and leaves the circle, later ones come back to (1, 0).
+TEST(Solver, KeepsTheBestFeasibleIterateWhenTheSolveEndsOffTheConstraints) {
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - 3;
+                       v[1] = x[1];
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("circle", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
+                       j(0, 0) = 2 * x[0];
+                       j(0, 1) = 2 * x[1];
+                     }),
+            TermKind::kEquality);
+  const Eigen::Vector2d x0(0, 1);
+  SolverOptions o;
+  o.maxIterations = 1;
+  const SolverResult cut = solve(p, x0, o);
+  ASSERT_EQ(cut.status, SolverStatus::kIterationLimit) << cut.fullReport();
+  ASSERT_GT(cut.violation.equalitySum, 1e-3) << "the first step stays on the circle";
+  o.keepFeasibleSum = 1e-6;
+  const SolverResult kept = solve(p, x0, o);
+  EXPECT_EQ(kept.status, SolverStatus::kConverged) << kept.fullReport();
+  EXPECT_EQ(kept.message.rfind("feasible iterate kept (iteration 0;", 0), 0u) << kept.message;
+  EXPECT_LT((kept.x - x0).norm(), 1e-12);
+  EXPECT_NEAR(kept.cost, 10.0, 1e-12);  // (0 - 3)^2 + 1^2, at the kept point
+  EXPECT_EQ(kept.multipliers.constraints.size(), 0);
+  // A solve that ends feasible returns its own end point (the projection onto x + y = 1
+  // from (1, 0), feasible at the start, converges to (1, 0) with cost 2).
+  SolverOptions ok;
+  ok.keepFeasibleSum = 1e-6;
+  const SolverResult line = solve(projectionOntoLine(), Eigen::Vector2d(1, 0), ok);
+  ASSERT_EQ(line.status, SolverStatus::kConverged) << line.fullReport();
+  EXPECT_EQ(line.message.find("kept"), std::string::npos) << line.message;
+  EXPECT_NEAR(line.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(line.cost, 2.0, 1e-6);
+}
+
 TEST(Solver, IterationLimitIsReported) {
   Problem p = rosenbrock();
   SolverOptions o;
