@@ -119,7 +119,8 @@ int run(int argc, char** argv) {
   bool quiet = false, boundPaths = false, noCollisions = false, noGeneralise = false, omplInit = false;
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
-  bool noLongCycleDamping = false, smoothPath = false, noKeepFeasible = false;
+  bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
+       noKeepFeasible = false;
   std::string curvature = "exact", traceLevelsText;
   std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
   int p3ProgressIterations = pathopt::PathOptions().pathProgressIterations;
@@ -204,6 +205,10 @@ int run(int argc, char** argv) {
   args.flag("no-long-cycle-damping", &noLongCycleDamping,
             "damp two-step cycles only, not longer ones (optim::SolverOptions::"
             "longCycleDamping, on by default)");
+  args.flag("linear-switch-rule", &linearSwitchRule,
+            "P3's switch rule on the linear velocity only: a grasped or placed object may "
+            "start or stop turning at its switch slice (PathOptions::angularSwitchRule off; "
+            "the model until session 12, docs/pathopt.md)");
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
@@ -298,6 +303,7 @@ int run(int argc, char** argv) {
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;
+  po.angularSwitchRule = !linearSwitchRule;
   po.keepFeasibleIterate = !noKeepFeasible;
   po.solver.progressIterations = progressIterations;
   po.pathProgressIterations = p3ProgressIterations;

@@ -142,6 +142,22 @@ class RotationHold : public PathTerm {
   int frame_;
 };
 
+/// Angular velocity change of `frame` across slice t (3 rows, rad/s, world axes):
+/// (2 vec(R(t) R(t-1)^-1) - 2 vec(R(t-1) R(t-2)^-1)) / dt with rotations as unit quaternions.
+/// With WorldAcceleration at zero, the switch rule of a whole pose: an object picked up from
+/// rest does not start to turn with the hand at the grasp slice (the p1 hook turned 3 deg
+/// there and its tip, 0.4 m away, went 1.3 cm into the table).
+class AngularAcceleration : public PathTerm {
+ public:
+  AngularAcceleration(PathContext& ctx, int t, int frame);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+  double dt_;
+};
+
 /// Velocity change of `frame` across slice t minus `acceleration * dt` (3 rows, m/s):
 /// (p(t) - 2 p(t-1) + p(t-2)) / dt - a dt. a = 0: the switch rule; a = g: free flight.
 class WorldAcceleration : public PathTerm {

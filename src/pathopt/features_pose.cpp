@@ -112,6 +112,34 @@ void WorldAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vect
   }
 }
 
+AngularAcceleration::AngularAcceleration(PathContext& ctx, int t, int frame)
+    : PathTerm(at(ctx, t, frame, "zeroAngAcc"), "dynamics", ctx, {t - 2, t - 1, t}, 3),
+      frame_(frame), dt_(ctx.layout().dt) {
+  for (int k = 0; k < 3; ++k) declareFrame(k, frame);
+}
+
+void AngularAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                                  Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const auto& s2 = st(2, x);
+  const Eigen::Quaterniond a = s0.pose(frame_).rot, b = s1.pose(frame_).rot,
+                           c = s2.pose(frame_).rot;
+  // World-frame rotations from one slice to the next; a world angular velocity w at the
+  // later slice changes Q by 0.5 (0, w) Q, at the earlier one by -0.5 Q (0, w).
+  const Eigen::Quaterniond Q1 = b * a.conjugate(), Q2 = c * b.conjugate();
+  const double g1 = hemisphere(Q1), g2 = hemisphere(Q2), k = 2.0 / dt_;
+  v = k * (g2 * Q2.vec() - g1 * Q1.vec());
+  const Eigen::Quaterniond one = Eigen::Quaterniond::Identity();
+  Eigen::MatrixXd W0, W1, W2;
+  s0.jacobianAngular(frame_, W0);
+  s1.jacobianAngular(frame_, W1);
+  s2.jacobianAngular(frame_, W2);
+  addBlock(J, 0, 0, (0.5 * k * g1 * sandwich(Q1, one)) * W0);
+  addBlock(J, 0, 1, (-0.5 * k * (g2 * sandwich(Q2, one) + g1 * sandwich(one, Q1))) * W1);
+  addBlock(J, 0, 2, (0.5 * k * g2 * sandwich(one, Q2)) * W2);
+}
+
 PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int support)
     : PathTerm(at(ctx, t, frame, "slide"), "dynamics", ctx, {t - 2, t - 1, t}, 2),
       frame_(frame), support_(support) {

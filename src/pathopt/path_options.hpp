@@ -90,6 +90,11 @@ struct PathOptions {
   /// Every bound solve keeps its best iterate within half the feasibility tolerance and
   /// returns it when it ends farther off (optim::SolverOptions::keepFeasibleSum).
   bool keepFeasibleIterate = true;
+  /// P3's switch rule holds the switching object's angular velocity as well as its linear
+  /// one (internal::AngularAcceleration): a grasped object does not start to turn at the
+  /// grasp slice (where it is then held fixed to its new parent: not at a release into
+  /// flight, which has no spin). Off: the linear rule only (sessions 1-12).
+  bool angularSwitchRule = true;
   /// Limit per bound solve in CPU seconds of the solving thread (P3 with its P2
   /// initialisation counts once; restarts and fallbacks share it): outcomes do not depend
   /// on the machine's load. BoundResult::seconds reports wall time.

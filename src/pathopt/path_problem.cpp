@@ -357,9 +357,16 @@ void PathProblem::Impl::addModeTerms() {
                               scene->frame(onto).hasRole(geometry::kRoleSupport);
       const bool landing = ((before == ModeKind::kFree || before == ModeKind::kSlide) &&
                             after == ModeKind::kStable) || pushedOnto;
-      if (!impulseAt(s, f) && !landing)
+      if (!impulseAt(s, f) && !landing) {
         add(std::make_shared<internal::WorldAcceleration>(*ctx, s, f, Eigen::Vector3d::Zero()),
             TermKind::kEquality);
+        // Its angular part where the object is then held fixed to its new parent (a grasp,
+        // a handover, a place). A flight has no spin (RotationHold), so matching the angular
+        // velocity at a release would forbid the hand to turn as it throws: that release
+        // keeps the jump to zero spin, the model's simplification.
+        if (options.angularSwitchRule && after == ModeKind::kStable)
+          add(std::make_shared<internal::AngularAcceleration>(*ctx, s, f), TermKind::kEquality);
+      }
     }
   }
 }

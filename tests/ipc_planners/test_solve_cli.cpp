@@ -206,6 +206,37 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   EXPECT_NE(err().find("--progress-iterations"), std::string::npos) << err();
 }
 
+// --linear-switch-rule and --no-keep-feasible reach the bounds and the summary: the linear
+// rule lets the hand turn as it grasps and places the box, a cheaper path.
+TEST_F(SolveCli, TheSwitchRuleAndKeepFeasibleFlagsReachTheBoundsAndTheSummary) {
+  auto p3Cost = [](const json& s) {
+    for (const auto& e : s["evaluations"])
+      if (e["level"] == 3 && e["feasible"] == true) return e["cost"].get<double>();
+    return -1.0;
+  };
+  const std::vector<std::string> skeleton = {"--skeleton",
+                                             "(grasp gripperR box) (place gripperR box tray)"};
+  auto o = solve("box-on-tray", "mbts", skeleton);
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  json s = summary();
+  EXPECT_EQ(s["settings"]["linear-switch-rule"], "false");
+  EXPECT_EQ(s["settings"]["no-keep-feasible"], "false");
+  const double whole = p3Cost(s);
+  std::vector<std::string> args = skeleton;
+  args.insert(args.end(), {"--linear-switch-rule", "--no-keep-feasible"});
+  o = solve("box-on-tray", "mbts", args);
+  ASSERT_TRUE(o.exited);
+  ASSERT_EQ(o.exitCode, 0) << err();
+  s = summary();
+  EXPECT_EQ(s["settings"]["linear-switch-rule"], "true");
+  EXPECT_EQ(s["settings"]["no-keep-feasible"], "true");
+  const double linear = p3Cost(s);
+  ASSERT_GT(whole, 0);
+  ASSERT_GT(linear, 0);
+  EXPECT_LT(linear, whole - 1.0) << "the turn at the switches is free with the linear rule";
+}
+
 // --trace-levels 3 puts every P3 solver iteration into summary.json, and only P3's.
 TEST_F(SolveCli, TraceLevelsRecordTheIterationsOfTheChosenLevels) {
   auto o = solve("box-on-tray", "mbts",

@@ -492,8 +492,9 @@ TEST(FeatureCurvature, ExactCurvatureWithLongCycleDampingSolvesTheTwoArmPath) {
   ASSERT_TRUE(p3.feasible) << p3.briefReport();
   EXPECT_LT(p3.iterations, 150) << p3.briefReport();
   // 151.0 until session 12; with the released box exempt from the hand one slice longer the
-  // hand leaves it on a cheaper path (89 iterations).
-  EXPECT_NEAR(p3.cost, 148.8, 0.5);
+  // hand leaves it on a cheaper path (148.8, 89 iterations); with the angular switch rule
+  // the hand may not turn as it grasps and places the box (182.2, 20 iterations).
+  EXPECT_NEAR(p3.cost, 182.2, 0.5);
 }
 
 }  // namespace

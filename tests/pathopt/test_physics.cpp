@@ -222,22 +222,29 @@ TEST(Physics, TwoArmRobotGraspsAndPlacesOnTheTray) {
       EXPECT_LE(inBox.cwiseAbs().maxCoeff(), 0.04 - 0.02 + 1e-4);
       EXPECT_EQ(r.slices[g].modes[box], "stable:gripperR");
       EXPECT_EQ(r.slices[g - 1].modes[box], "stable:world");
+      // The switch rule on the whole pose: the box, at rest before the grasp, does not start
+      // to turn with the hand at the grasp slice, and stops turning at the place (it rests
+      // on the tray from there on). Rows of 1e-3 rad/s allow 2.5e-5 rad per 25 ms slice.
+      auto turn = [&](int t) {
+        return r.slices[t - 1].poses[box].rot.angularDistance(r.slices[t].poses[box].rot);
+      };
+      const int p = r.switchSlices[1];
+      EXPECT_LT(turn(g), 1e-4);
+      EXPECT_LT(turn(p), 1e-4);
+      EXPECT_LT(turn(p + 1), 1e-9);
       // With the smooth P3 options the path ends at rest (the control cost runs one slice
-      // past the end; without it the gripper still moves at 0.18 m/s at the last slice), and
-      // Ipopt neither cycles where the lifted box sits face on face with the table (corner
-      // rows) nor leaves the P2 start (bound push): 35 iterations with the P2 it solves
-      // first, 71 without (the long-cycle damping breaks that cycle; 160 with the
-      // differenced curvature and two-cycle damping only, the defaults before session 9).
+      // past the end; without it the gripper still moves at 0.18 m/s at the last slice).
+      // Both take few iterations since the angular switch rule (session 13: 31 and 30,
+      // their P2 included; without it 100 and 35).
       const std::size_t T = r.slices.size();
       const double endSpeed =
           (r.slices[T - 1].poses[gripper].pos - r.slices[T - 2].poses[gripper].pos).norm() / r.dt;
       if (smooth) {
         EXPECT_LT(endSpeed, 0.05);
-        EXPECT_LT(r.iterations, 50) << r.briefReport();
       } else {
         EXPECT_GT(endSpeed, 0.1);
-        EXPECT_GT(r.iterations, 60) << r.briefReport();
       }
+      EXPECT_LT(r.iterations, 60) << r.briefReport();
     }
   }
 }

@@ -344,6 +344,10 @@ TEST(PhysicsThrows, ThrowHitSlideWithTheSwingIsFeasibleAndConservesMomentum) {
   PathOptions o = testOptions();
   ASSERT_GT(o.throwSwingWeight, 0.0);
   o.pathViolationSchedule.clear();
+  // The repair below was measured with the linear switch rule (sessions 1-12). With the
+  // angular one the hand may not turn as it grasps the ball, and this P3 takes another
+  // route: two re-check rounds, the second ending at touch 0.014 (session 13).
+  o.angularSwitchRule = false;
   const BoundResult p2 = solveBound(c.scene, c.skeleton, BoundLevel::kSequence, o);
   ASSERT_TRUE(p2.feasible) << p2.briefReport();
   const int ball = c.scene.index("ball"), b = c.scene.index("ball2");
