@@ -100,15 +100,42 @@ TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
     for (size_t i = 0; i < pp.problem().terms().size(); ++i) {
       groups.insert(pp.termGroup(i));
       // The impulse group's rows: the exchange, its restitution bound (P3 only) and a flying
-      // striker's rebound off a sliding object.
+      // striker's rebound off a sliding object; and the switch rule's angular rows.
       const std::string name = pp.problem().terms()[i].term->name();
-      for (const char* row : {"restitution:", "rebound:"})
+      for (const char* row : {"restitution:", "rebound:", "zeroAngAcc:"})
         if (name.rfind(row, 0) == 0) groups.insert(std::string(row, std::strlen(row) - 1));
     }
   }
   for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
-                        "restitution", "rebound", "inside", "above", "collision", "push"})
+                        "restitution", "rebound", "zeroAngAcc", "inside", "above", "collision",
+                        "push"})
     EXPECT_TRUE(groups.count(g)) << g;
+}
+
+// The switch rule's angular rows: at a grasp and a place (the ball then held fixed to its
+// new parent), not at a release into flight (no spin in flight) nor at a landing (exempt
+// like an impulse); none with the linear rule only.
+TEST(Features, AngularSwitchRowsAreWhereTheObjectIsThenHeldFixed) {
+  auto angularRows = [](const char* name, bool rule) {
+    Case c;
+    for (const Case& k : cases())
+      if (std::string(k.name) == name) c = k;
+    const Scene scene = armScene(c.spec);
+    PathOptions o;
+    o.slicesPerPhase = 4;
+    o.angularSwitchRule = rule;
+    PathProblem pp(scene, c.skeleton, BoundLevel::kPath, o);
+    std::vector<std::string> rows;
+    for (const auto& t : pp.problem().terms())
+      if (t.term->name().rfind("zeroAngAcc:", 0) == 0) rows.push_back(t.term->name());
+    return std::make_pair(rows, pp.switchSlices());
+  };
+  const auto [place, ps] = angularRows("graspPlace", true);
+  EXPECT_EQ(place, (std::vector<std::string>{"zeroAngAcc:ball@" + std::to_string(ps[0]),
+                                             "zeroAngAcc:ball@" + std::to_string(ps[1])}));
+  const auto [thrown, ts] = angularRows("throwLand", true);
+  EXPECT_EQ(thrown, (std::vector<std::string>{"zeroAngAcc:ball@" + std::to_string(ts[0])}));
+  EXPECT_TRUE(angularRows("graspPlace", false).first.empty());
 }
 
 // Box pairs (the two-arm robot's wrist boxes, the box, the table, the tray) get corner rows
