@@ -208,7 +208,8 @@ int run(int argc, char** argv) {
   args.flag("linear-switch-rule", &linearSwitchRule,
             "P3's switch rule on the linear velocity only: a grasped or placed object may "
             "start or stop turning at its switch slice (PathOptions::angularSwitchRule off; "
-            "the model until session 12, docs/pathopt.md)");
+            "the model until session 12, and its solutions are verified against it; "
+            "docs/pathopt.md)");
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");

@@ -20,7 +20,8 @@ int run(int argc, char** argv) {
                  "Re-checks a trajectory.json written by `corvid solve`: free flight follows "
                  "gravity, stable relations stay rigid, slides stay planar, pushes straight, "
                  "impulse exchanges conserve momentum, gain no energy and push along the "
-                 "contact normal, no interpenetration, the goal holds at "
+                 "contact normal, an object taken or put down keeps its velocity and "
+                 "angular velocity across the switch, no interpenetration, the goal holds at "
                  "the end. Prints the worst residual of each check; exit 0 when all pass, 1 "
                  "otherwise.");
   args.positional("trajectory", &file, "trajectory.json to check");
@@ -34,6 +35,12 @@ int run(int argc, char** argv) {
               "m/s: separation after an impulse beyond its closing speed, and the struck "
               "object's velocity change off the contact normal",
               0, 1e3);
+  args.option("tol-switch", &tol.switchVelocity,
+              "m/s: velocity change of an object across a switch between stable relations "
+              "(grasp, handover, place)",
+              0, 1e3);
+  args.option("tol-switch-angular", &tol.switchAngularVelocity,
+              "rad/s: angular velocity change of an object across such a switch", 0, 1e3);
   args.option("tol-penetration", &tol.penetration, "m: deepest interpenetration", 0, 1);
   args.option("tol-goal", &tol.goal, "m: gap and margin of an `on` goal", 0, 1);
   args.flag("quiet", &quiet, "print only failing checks");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "lgp/verify.hpp"
 #include "pathopt/bound.hpp"
@@ -71,8 +72,13 @@ class PathoptWorker : public BoundWorker {
       // A solution must pass `corvid verify`: the checks a user runs on the file alone
       // (free flight, rigidity, slides, momentum, interpenetration, the goal). A path that
       // satisfies the program within its tolerance but not these is not a solution.
+      // A search under the linear switch rule (the model until session 12) is verified
+      // against that model: its grasped objects may start to turn with the hand.
+      VerifyTolerances tolerances;
+      if (!o.angularSwitchRule)
+        tolerances.switchAngularVelocity = std::numeric_limits<double>::infinity();
       std::string failed;
-      for (const auto& c : verifyTrajectory(*out.trajectory, VerifyTolerances{}))
+      for (const auto& c : verifyTrajectory(*out.trajectory, tolerances))
         if (!c.ok()) failed += (failed.empty() ? "" : ", ") + c.name + " " + c.where;
       if (!failed.empty()) {
         out.feasible = false;

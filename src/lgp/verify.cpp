@@ -192,6 +192,13 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   CheckResult penetration{"interpenetration", "m", 0, tol.penetration, 0, ""};
   CheckResult restitution{"impulse restitution", "m/s", 0, tol.restitution, 0, ""};
   CheckResult direction{"impulse direction", "m/s", 0, tol.restitution, 0, ""};
+  CheckResult switchV{"switch velocity", "m/s", 0, tol.switchVelocity, 0, ""};
+  CheckResult switchW{"switch angular velocity", "rad/s", 0, tol.switchAngularVelocity, 0, ""};
+  auto exchanges = [&](const std::string& f, int s) {
+    for (const auto& im : impulses)
+      if (im.slice == s && (im.a == f || im.b == f)) return true;
+    return false;
+  };
 
   for (const auto& f : t.frames) {
     if (f.modes.empty()) continue;
@@ -215,6 +222,22 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
           update(rigidP, (r1 - r0).norm(), at(f.name, s));
           update(rigidR, q0.angularDistance(q1), at(f.name, s));
         }
+      }
+      // From one stable relation to another (a grasp, a handover, a place) the object's
+      // velocity and angular velocity carry on across the switch slice: (p_s - p_{s-1}) -
+      // (p_{s-1} - p_{s-2}) over dt, and the same for the world rotation increments. A
+      // landing starts from flight or a slide and exchanges an impulse with its support.
+      if (!parent.empty() && s >= 2 && !prevSame && !modeParent(f.modes[s - 1], "stable:").empty() &&
+          !exchanges(f.name, s)) {
+        const Vector3d dv = ((pos(f.poses[s]) - pos(f.poses[s - 1])) -
+                             (pos(f.poses[s - 1]) - pos(f.poses[s - 2]))) / dt;
+        auto turn = [&](int k) {
+          Quaterniond q = rot(f.poses[k]) * rot(f.poses[k - 1]).conjugate();
+          if (q.w() < 0) q.coeffs() *= -1;
+          return Vector3d(2 * q.vec() / dt);
+        };
+        update(switchV, dv.norm(), at(f.name, s));
+        update(switchW, (turn(s) - turn(s - 1)).norm(), at(f.name, s));
       }
       std::string support = modeParent(m, "slide:");
       bool pushing = support.empty() && !(support = modeParent(m, "push:")).empty();
@@ -367,8 +390,9 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     }
   }
 
-  std::vector<CheckResult> out{flight,    rigidP,      rigidR,     planar, slideAcc,
-                               line,      momentum,    restitution, direction, penetration};
+  std::vector<CheckResult> out{flight,    rigidP,      rigidR,      planar,    slideAcc,
+                               line,      momentum,    restitution, direction, switchV,
+                               switchW,   penetration};
 
   const int last = t.slices - 1;
   for (const auto& gl : t.goal) {

@@ -24,6 +24,11 @@ struct VerifyTolerances {
   /// before it (restitution above 1; an impulse without closing speed)
   double restitution = 2e-2;
   double penetration = 1e-2;   ///< m, deepest tolerated interpenetration
+  /// Velocity change of an object across a switch between two stable relations (a grasp,
+  /// a handover, a place): m/s for its position, rad/s for its rotation (the seed's switch
+  /// rule: zero acceleration at the switch slice).
+  double switchVelocity = 5e-2;
+  double switchAngularVelocity = 1e-1;
   double goal = 1e-2;          ///< m, contact gap / support margin of an `on` goal
 };
 

@@ -2,7 +2,10 @@
 // and each kind of perturbation fails the check it targets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "lgp/trajectory.hpp"
 #include "common/diagnostics.hpp"
@@ -112,6 +115,51 @@ TEST(Verify, SinkingIntoTheBucketFailsPenetrationAndGoalMiss) {
   for (int s = 20; s < away.slices; ++s) away.frames[1].poses[s][0] += 0.5;
   checks = verifyTrajectory(away, VerifyTolerances{});
   EXPECT_FALSE(find(checks, "goal (on blueBall bucket)").ok());
+}
+
+/// A box rests (slices 0-9), the gripper takes it at slice 10 and lifts it with a constant
+/// acceleration from there: zero velocity change across the grasp slice. `turn` (rad) and
+/// `shift` (m) are added to the box's rotation about z and its x from slice 10 on, as a
+/// hand moving or turning at the grasp would carry it; the gripper stays on the box.
+Trajectory graspFromRest(double turn, double shift) {
+  Trajectory t;
+  t.dt = 0.05;
+  t.slices = 20;
+  TrajectoryFrame gripper{"gripperR", "sphere", {0.02}, 0.01, 0, {1, 1, 0}, "gripper", {}, {}};
+  TrajectoryFrame box{"box", "ssBox", {0.1, 0.1, 0.1, 0.02}, 0.02, 0.2, {0, 0, 1}, "object", {}, {}};
+  for (int s = 0; s < t.slices; ++s) {
+    const int k = std::max(0, s - 10);
+    const double z = 0.77 + 0.5 * 2.0 * (k * t.dt) * (k * t.dt);
+    const double a = s >= 10 ? turn : 0.0, x = 0.5 + (s >= 10 ? shift : 0.0);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+    box.poses.push_back({x, 0, z, q.w(), q.x(), q.y(), q.z()});
+    box.modes.push_back(s >= 10 ? "stable:gripperR" : "stable:world");
+    gripper.poses.push_back({x, 0, z + 0.07, q.w(), q.x(), q.y(), q.z()});
+  }
+  t.frames = {gripper, box};
+  t.skeleton.push_back({"grasp", {"gripperR", "box"}, 10,
+                        {ModeEffect{Predicate::kInside, {"gripperR", "box"}, false},
+                         ModeEffect{Predicate::kStaFree, {"gripperR", "box"}, true}}});
+  return t;
+}
+
+TEST(Verify, AnObjectTakenFromRestDoesNotJumpInVelocityOrStartToTurn) {
+  auto checks = verifyTrajectory(graspFromRest(0, 0), VerifyTolerances{});
+  for (const auto& c : checks) EXPECT_TRUE(c.ok()) << c.name << " " << c.worst << " " << c.where;
+  EXPECT_EQ(find(checks, "switch velocity").count, 1);
+  EXPECT_LT(find(checks, "switch velocity").worst, 1e-12);
+  EXPECT_LT(find(checks, "switch angular velocity").worst, 1e-12);
+  // Turned by 0.02 rad in the grasp slice: 0.4 rad/s (2 sin(0.01) / dt), after none.
+  checks = verifyTrajectory(graspFromRest(0.02, 0), VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "switch angular velocity").ok());
+  EXPECT_NEAR(find(checks, "switch angular velocity").worst, 2 * std::sin(0.01) / 0.05, 1e-9);
+  EXPECT_EQ(find(checks, "switch angular velocity").where, "box at slice 10");
+  EXPECT_TRUE(find(checks, "switch velocity").ok());
+  // Moved by 1 cm in the grasp slice: 0.2 m/s.
+  checks = verifyTrajectory(graspFromRest(0, 0.01), VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "switch velocity").ok());
+  EXPECT_NEAR(find(checks, "switch velocity").worst, 0.2, 1e-9);
+  EXPECT_TRUE(find(checks, "switch angular velocity").ok());
 }
 
 /// A flying stick (mass 0.5, 1 m/s along +x) strikes a resting ball (0.25) at slice 3 and
