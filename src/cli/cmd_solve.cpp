@@ -1,6 +1,7 @@
 // `corvid solve`: LGP on a physical PDDL task and a scene, with multi-bound tree search or with
 // skeletons proposed by a task planner (built-in or external) and evaluated by the bounds.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -121,6 +122,7 @@ int run(int argc, char** argv) {
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
        noKeepFeasible = false;
+  double pushCone = pathopt::PathOptions().pushNormalCone;
   std::string curvature = "exact", traceLevelsText;
   std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
   int p3ProgressIterations = pathopt::PathOptions().pathProgressIterations;
@@ -210,6 +212,11 @@ int run(int argc, char** argv) {
             "start or stop turning at its switch slice (PathOptions::angularSwitchRule off; "
             "the model until session 12, and its solutions are verified against it; "
             "docs/pathopt.md)");
+  args.option("push-cone", &pushCone,
+              "radians: largest angle of a push's contact normal from the backward push "
+              "direction (PathOptions::pushNormalCone; pi/2 = the model until session 12, "
+              "which admits a pusher on the object's top); solutions are verified against it",
+              0, M_PI / 2);
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
@@ -305,6 +312,7 @@ int run(int argc, char** argv) {
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;
   po.angularSwitchRule = !linearSwitchRule;
+  po.pushNormalCone = pushCone;
   po.keepFeasibleIterate = !noKeepFeasible;
   po.solver.progressIterations = progressIterations;
   po.pathProgressIterations = p3ProgressIterations;

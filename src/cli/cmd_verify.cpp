@@ -19,7 +19,8 @@ int run(int argc, char** argv) {
   ArgParser args("corvid verify",
                  "Re-checks a trajectory.json written by `corvid solve`: free flight follows "
                  "gravity, stable relations stay rigid, slides stay planar, pushes straight, "
-                 "impulse exchanges conserve momentum, gain no energy and push along the "
+                 "pushes touch from behind, impulse exchanges conserve momentum, gain no energy "
+                 "and push along the "
                  "contact normal, an object taken or put down keeps its velocity and "
                  "angular velocity across the switch, no interpenetration, the goal holds at "
                  "the end. Prints the worst residual of each check; exit 0 when all pass, 1 "
@@ -35,6 +36,8 @@ int run(int argc, char** argv) {
               "m/s: separation after an impulse beyond its closing speed, and the struck "
               "object's velocity change off the contact normal",
               0, 1e3);
+  args.option("tol-push-angle", &tol.pushAngle,
+              "rad: angle of a push's contact normal from the backward push direction", 0, 3.2);
   args.option("tol-switch", &tol.switchVelocity,
               "m/s: velocity change of an object across a switch between stable relations "
               "(grasp, handover, place)",

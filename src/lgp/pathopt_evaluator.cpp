@@ -77,6 +77,8 @@ class PathoptWorker : public BoundWorker {
       VerifyTolerances tolerances;
       if (!o.angularSwitchRule)
         tolerances.switchAngularVelocity = std::numeric_limits<double>::infinity();
+      // Likewise its pushes against the search's push cone.
+      tolerances.pushAngle = o.pushNormalCone + 0.05;
       std::string failed;
       for (const auto& c : verifyTrajectory(*out.trajectory, tolerances))
         if (!c.ok()) failed += (failed.empty() ? "" : ", ") + c.name + " " + c.where;

@@ -192,6 +192,7 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   CheckResult penetration{"interpenetration", "m", 0, tol.penetration, 0, ""};
   CheckResult restitution{"impulse restitution", "m/s", 0, tol.restitution, 0, ""};
   CheckResult direction{"impulse direction", "m/s", 0, tol.restitution, 0, ""};
+  CheckResult pushNormal{"push normal", "rad", 0, tol.pushAngle, 0, ""};
   CheckResult switchV{"switch velocity", "m/s", 0, tol.switchVelocity, 0, ""};
   CheckResult switchW{"switch angular velocity", "rad/s", 0, tol.switchAngularVelocity, 0, ""};
   auto exchanges = [&](const std::string& f, int s) {
@@ -274,6 +275,29 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
       s = e + 1;
     }
   }
+
+  // Each push: at every slice of its phase, the contact normal (object to pusher) within
+  // the cone about the backward direction of the push's line.
+  for (const auto& step : t.skeleton)
+    for (const auto& e : step.effects) {
+      if (e.predicate != pathopt::Predicate::kPush || e.frames.size() < 2) continue;
+      auto ix = byName.find(e.frames[0]), iy = byName.find(e.frames[1]);
+      if (ix == byName.end() || iy == byName.end() || iy->second->modes.empty()) continue;
+      const TrajectoryFrame& X = *ix->second;
+      const TrajectoryFrame& Y = *iy->second;
+      int s0 = step.slice, s1 = step.slice;
+      if (s0 < 0 || s0 >= t.slices || modeParent(Y.modes[s0], "push:").empty()) continue;
+      while (s1 + 1 < t.slices && Y.modes[s1 + 1] == Y.modes[s0]) ++s1;
+      const Vector3d d = pos(Y.poses[s1]) - pos(Y.poses[s0]);
+      if (d.norm() < 1e-6) continue;
+      for (int k = s0; k <= s1; ++k) {
+        Vector3d xc, yc;
+        if (!closestCorePoints(X, X.poses[k], Y, Y.poses[k], xc, yc) || (xc - yc).norm() < 1e-9)
+          continue;
+        const double c = (xc - yc).normalized().dot(-d.normalized());
+        update(pushNormal, std::acos(std::clamp(c, -1.0, 1.0)), at(Y.name, k));
+      }
+    }
 
   for (const auto& im : impulses) {
     auto ia = byName.find(im.a), ib = byName.find(im.b);
@@ -391,8 +415,8 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   }
 
   std::vector<CheckResult> out{flight,    rigidP,      rigidR,      planar,    slideAcc,
-                               line,      momentum,    restitution, direction, switchV,
-                               switchW,   penetration};
+                               line,      pushNormal,  momentum,    restitution, direction,
+                               switchV,   switchW,     penetration};
 
   const int last = t.slices - 1;
   for (const auto& gl : t.goal) {

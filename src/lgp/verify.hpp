@@ -6,6 +6,7 @@
 /// (the contact closes before and separates no faster after), objects do not
 /// interpenetrate, and the goal holds at the last slice.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct VerifyTolerances {
   double rigidAngle = 2e-2;    ///< rad, drift of a stable relative rotation between slices
   double planar = 2e-3;        ///< m, height change over a slide or push on its support
   double line = 1e-2;          ///< m, distance of a pushed object from its straight line
+  /// rad, angle between a push's contact normal (from the object to the pusher) and the
+  /// backward push direction: pi/3 (PathOptions::pushNormalCone's default) plus 0.05. A
+  /// pusher on the object's top presses it into the table and moves nothing.
+  double pushAngle = M_PI / 3 + 0.05;
   double momentum = 5e-2;      ///< kg m/s, momentum balance of an impulse exchange
   /// m/s, excess of the normal separation speed after an exchange over the closing speed
   /// before it (restitution above 1; an impulse without closing speed)

@@ -28,12 +28,13 @@ struct PathOptions {
   /// push: largest angle (rad) between the contact normal (from the pushed object to the
   /// pusher) and the backward push direction -d, in the vertical plane through d: the
   /// pusher must touch the object from behind, not from above (a normal along the support's
-  /// normal satisfies "no component across d" for every d and pushes nothing). In [0, pi/2];
-  /// pi/2 (the default) only asks c . d <= 0, the model until now, under which every
-  /// feasible push of the RSS'18 puzzles touches its ball from above at 50-90 degrees
-  /// (docs/pathopt.md, "Pushes"); pi/4 is the physical choice but leaves p1's push
-  /// P3-infeasible today.
-  double pushNormalCone = M_PI / 2;
+  /// normal satisfies "no component across d" for every d and pushes nothing). In [0, pi/2].
+  /// pi/3 (the default since session 13): a frictionless contact whose normal is 60 degrees
+  /// above the horizontal still moves an object whose friction on the table is below
+  /// tan(30 deg) = 0.58; `corvid verify` checks it. pi/2 only asks c . d <= 0, the model
+  /// until session 12, under which pushes touched their ball from above at 50-90 degrees
+  /// (docs/pathopt.md, "Pushes" and "Session 13").
+  double pushNormalCone = M_PI / 3;
 
   // --- costs ---------------------------------------------------------------------------
   /// Control cost weight: w * integral of |qdd|^2 dt over the robot joints (P3). P1/P2 use

@@ -162,6 +162,43 @@ TEST(Verify, AnObjectTakenFromRestDoesNotJumpInVelocityOrStartToTurn) {
   EXPECT_TRUE(find(checks, "switch angular velocity").ok());
 }
 
+/// A stick pushes a ball 0.2 m along +x on the table (slices 2-10, then it rests in the push
+/// mode), touching it from behind
+/// at `elevation` (rad) above the horizontal: 0 from straight behind, pi/2 from on top.
+Trajectory pushAt(double elevation) {
+  Trajectory t;
+  t.dt = 0.05;
+  t.slices = 12;
+  TrajectoryFrame stick{"stick", "ssBox", {0.2, 0.02, 0.02, 0.01}, 0.01, 0.1, {1, 0, 0}, "tool", {}, {}};
+  TrajectoryFrame ball{"ball", "sphere", {0.06}, 0.03, 0.1, {1, 0, 0}, "object", {}, {}};
+  const double touch = 0.03 + 0.01 + 0.09;  // ball radius + stick radius + stick core half length
+  for (int s = 0; s < t.slices; ++s) {
+    const double x = 0.5 + 0.2 * std::clamp((s - 2) / 8.0, 0.0, 1.0);
+    ball.poses.push_back({x, 0, 0.75, 1, 0, 0, 0});
+    // The stick's axis points at the ball's centre from behind and above.
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(elevation, Eigen::Vector3d::UnitY()));
+    stick.poses.push_back({x - touch * std::cos(elevation), 0, 0.75 + touch * std::sin(elevation),
+                           q.w(), q.x(), q.y(), q.z()});
+    ball.modes.push_back(s >= 2 ? "push:table" : "stable:table");
+  }
+  t.frames = {stick, ball};
+  t.skeleton.push_back({"push", {"stick", "ball", "table"}, 2,
+                        {ModeEffect{Predicate::kPush, {"stick", "ball", "table"}, true}}});
+  return t;
+}
+
+TEST(Verify, APushTouchesItsObjectFromBehindNotFromAbove) {
+  for (double elevation : {0.0, 0.5, 1.0}) {
+    auto checks = verifyTrajectory(pushAt(elevation), VerifyTolerances{});
+    EXPECT_EQ(find(checks, "push normal").count, 10);  // slices 2-11
+    EXPECT_NEAR(find(checks, "push normal").worst, elevation, 1e-6);
+    EXPECT_TRUE(find(checks, "push normal").ok()) << elevation;
+  }
+  auto checks = verifyTrajectory(pushAt(M_PI / 2), VerifyTolerances{});
+  EXPECT_FALSE(find(checks, "push normal").ok());
+  EXPECT_NEAR(find(checks, "push normal").worst, M_PI / 2, 1e-6);
+}
+
 /// A flying stick (mass 0.5, 1 m/s along +x) strikes a resting ball (0.25) at slice 3 and
 /// leaves at vStick; the ball leaves at vBall.
 Trajectory strike(double vStick, double vBall, const std::string& strikerMode = "free") {

@@ -231,6 +231,7 @@ TEST(Features, PushConeShiftsTheSideRowByItsCosineWithExactJacobians) {
   const Scene scene = armScene(c.spec);
   PathOptions o;
   o.slicesPerPhase = 4;
+  o.pushNormalCone = M_PI / 2;  // c . d <= 0
   PathOptions cone = o;
   cone.pushNormalCone = M_PI / 4;
   EXPECT_EQ(cone.validate(), "");
@@ -285,6 +286,9 @@ TEST(PathInit, PushContactInitKeepsThePushersPoseRelativeToTheObject) {
   const Scene scene = armScene(c.spec);
   PathOptions o;
   o.slicesPerPhase = 6;
+  // The P2 point this was measured from: the push cone of sessions 4-12 (with pi/3 P2
+  // keeps the pusher closer to the ball, and the straight line is off by 3.6 mm only).
+  o.pushNormalCone = M_PI / 2;
   PathProblem coarse(scene, c.skeleton, BoundLevel::kSequence, o);
   optim::SolverOptions so = o.solver;
   so.maxIterations = 200;
