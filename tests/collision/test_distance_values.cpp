@@ -239,7 +239,9 @@ TEST(DistanceValues, PointDistanceMatchesTheSphereQueryForEveryShape) {
       (q.coresOverlap ? inside : outside)++;
       EXPECT_NEAR(q.distance, g.distance, 1e-9) << name << " " << i;
       EXPECT_EQ(q.coresOverlap, g.coresOverlap) << name << " " << i;
-      if (!q.coresOverlap) EXPECT_LT((q.normal - g.normal).norm(), 1e-6) << name << " " << i;
+      if (!q.coresOverlap) {
+        EXPECT_LT((q.normal - g.normal).norm(), 1e-6) << name << " " << i;
+      }
       expectConsistent(q);
     }
   }
