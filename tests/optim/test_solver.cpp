@@ -65,6 +65,29 @@ Problem projectionOntoLine() {
   return p;
 }
 
+// min (x - cx)^2 + (y - cy)^2 with x^2 + y^2 - 1 as an equality or an inequality (<= 0).
+Problem nearestToOnUnitCircle(double cx, double cy, TermKind kind) {
+  Problem p;
+  p.addVariables("x", 2);
+  p.addTerm(makeTerm("dist", 2, {0, 1},
+                     [cx, cy](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] - cx;
+                       v[1] = x[1] - cy;
+                       j(0, 0) = 1;
+                       j(1, 1) = 1;
+                     },
+                     {{0, 0}, {1, 1}}),
+            TermKind::kCost);
+  p.addTerm(makeTerm("circle", 1, {0, 1},
+                     [](const Eigen::VectorXd& x, auto v, auto j) {
+                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
+                       j(0, 0) = 2 * x[0];
+                       j(0, 1) = 2 * x[1];
+                     }),
+            kind);
+  return p;
+}
+
 class BothHessians : public ::testing::TestWithParam<HessianMode> {};
 
 TEST_P(BothHessians, RosenbrockReachesMinimum) {
@@ -143,24 +166,7 @@ TEST_P(BothHessians, LinearInfeasibilityIsDetected) {
 // unit circle): only the quasi-Newton Hessian converges reliably on this one.
 TEST(Solver, CurvedInequalityWithLimitedMemory) {
   // min (x-2)^2 + (y-2)^2  s.t.  x^2 + y^2 <= 1  ->  (1/sqrt2, 1/sqrt2).
-  Problem p;
-  p.addVariables("x", 2);
-  p.addTerm(makeTerm("dist", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] - 2;
-                       v[1] = x[1] - 2;
-                       j(0, 0) = 1;
-                       j(1, 1) = 1;
-                     },
-                     {{0, 0}, {1, 1}}),
-            TermKind::kCost);
-  p.addTerm(makeTerm("disc", 1, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
-                       j(0, 0) = 2 * x[0];
-                       j(0, 1) = 2 * x[1];
-                     }),
-            TermKind::kInequality);
+  const Problem p = nearestToOnUnitCircle(2, 2, TermKind::kInequality);
   SolverOptions o;
   o.hessian = HessianMode::kLimitedMemory;
   SolverResult r = solve(p, Eigen::Vector2d(0.1, -0.3), o);
@@ -270,24 +276,7 @@ TEST(Solver, EarlyStopsEndAnUnreachableSolveWhereTheirRuleSays) {
 // min (x - 3)^2 + y^2 on the unit circle, from (0, 1) on it: Ipopt's first step runs along
 // the tangent and leaves the circle, later ones come back to (1, 0).
 TEST(Solver, KeepsTheBestFeasibleIterateWhenTheSolveEndsOffTheConstraints) {
-  Problem p;
-  p.addVariables("x", 2);
-  p.addTerm(makeTerm("dist", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] - 3;
-                       v[1] = x[1];
-                       j(0, 0) = 1;
-                       j(1, 1) = 1;
-                     },
-                     {{0, 0}, {1, 1}}),
-            TermKind::kCost);
-  p.addTerm(makeTerm("circle", 1, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
-                       j(0, 0) = 2 * x[0];
-                       j(0, 1) = 2 * x[1];
-                     }),
-            TermKind::kEquality);
+  const Problem p = nearestToOnUnitCircle(3, 0, TermKind::kEquality);
   const Eigen::Vector2d x0(0, 1);
   SolverOptions o;
   o.maxIterations = 1;
