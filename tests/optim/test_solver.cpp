@@ -346,24 +346,7 @@ TEST(Solver, InvalidOptionsAreRejectedWithReason) {
 }
 
 TEST(Solver, WarmStartFromSolutionNeedsFewIterations) {
-  Problem p;
-  p.addVariables("x", 2);
-  p.addTerm(makeTerm("dist", 2, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] - 2;
-                       v[1] = x[1] - 2;
-                       j(0, 0) = 1;
-                       j(1, 1) = 1;
-                     },
-                     {{0, 0}, {1, 1}}),
-            TermKind::kCost);
-  p.addTerm(makeTerm("disc", 1, {0, 1},
-                     [](const Eigen::VectorXd& x, auto v, auto j) {
-                       v[0] = x[0] * x[0] + x[1] * x[1] - 1;
-                       j(0, 0) = 2 * x[0];
-                       j(0, 1) = 2 * x[1];
-                     }),
-            TermKind::kInequality);
+  const Problem p = nearestToOnUnitCircle(2, 2, TermKind::kInequality);
   SolverOptions o;
   o.hessian = HessianMode::kLimitedMemory;
   SolverResult cold = solve(p, Eigen::Vector2d(-0.5, 0.2), o);
