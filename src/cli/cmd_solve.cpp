@@ -121,7 +121,7 @@ int run(int argc, char** argv) {
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
-       noKeepFeasible = false;
+       noKeepFeasible = false, noHitWindUp = false;
   double pushCone = pathopt::PathOptions().pushNormalCone;
   std::string curvature = "exact", traceLevelsText;
   std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
@@ -220,6 +220,10 @@ int run(int argc, char** argv) {
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
+  args.flag("no-hit-wind-up", &noHitWindUp,
+            "P3 starts a hit by a held striker on the joint-space line between P2's still "
+            "keyframes instead of swinging the striker into the contact (PathOptions::"
+            "hitWindUp off; docs/pathopt.md)");
   args.flag("smooth-path", &smoothPath,
             "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
@@ -314,6 +318,7 @@ int run(int argc, char** argv) {
   po.angularSwitchRule = !linearSwitchRule;
   po.pushNormalCone = pushCone;
   po.keepFeasibleIterate = !noKeepFeasible;
+  po.hitWindUp = !noHitWindUp;
   po.solver.progressIterations = progressIterations;
   po.pathProgressIterations = p3ProgressIterations;
   po.pathViolationSchedule = p3Schedule;

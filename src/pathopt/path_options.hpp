@@ -212,6 +212,13 @@ struct PathOptions {
   /// starts with (a cubic in time; damped least squares per slice), instead of releasing it
   /// from the still hand of the P2 keyframes.
   bool throwWindUp = true;
+  /// P3 initialisation of a hit by a striker the robot holds (hit, hitSlide, hitSlideSit):
+  /// over the phase before the exchange, the robot joints swing the striker from rest to
+  /// its contact point, arriving at 2/3 of the struck object's velocity just after the
+  /// exchange (a cubic in time; damped least squares per slice), instead of arriving on the
+  /// joint-space line between P2's still keyframes, which approaches from any direction at
+  /// no speed and violates the restitution bound by the struck object's whole velocity.
+  bool hitWindUp = true;
   /// P2: weight of the throw-swing cost (internal::ThrowSwing; 0 = off): the keyframe that
   /// releases a thrown object lies half the release velocity times the phase's duration
   /// beyond the keyframe that starts the phase, as for a swing from rest with constant

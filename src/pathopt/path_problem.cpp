@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -117,6 +118,15 @@ struct PathProblem::Impl {
   /// P3 initialisation: before every throw, the robot joints that swing the thrown object
   /// from rest to its release point at the velocity its flight starts with.
   void windUpThrows(Eigen::VectorXd& x) const;
+  /// P3 initialisation: before every impulse a robot-held striker gives, the robot joints
+  /// that swing the striker from rest to the contact at a velocity that lets the exchange
+  /// give the struck object its velocity (PathOptions::hitWindUp).
+  void windUpHits(Eigen::VectorXd& x) const;
+  /// The wind-ups' common step: over slices from..to-1 of `epoch`, the robot joints (damped
+  /// least squares, slice after slice) that put the point `local` of `frame` (in its frame)
+  /// at point(time), the frame keeping its rotation on the interpolated start.
+  void followPoint(Eigen::VectorXd& x, int frame, const Eigen::Vector3d& local, int from, int to,
+                   int epoch, const std::function<Eigen::Vector3d(double)>& point) const;
   /// A throw: `release` is the first slice after the switch that frees `frame` from a
   /// robot-moved parent, `start` the first slice of the phase that ends there.
   struct ThrowRelease {
@@ -943,6 +953,7 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
   }
   if (I.options.pushContactInit) I.keepPushContacts(C, coarseX, x);
   if (I.options.throwWindUp) I.windUpThrows(x);
+  if (I.options.hitWindUp) I.windUpHits(x);
   return x;
 }
 
@@ -1132,29 +1143,117 @@ void PathProblem::Impl::windUpThrows(Eigen::VectorXd& x) const {
     const double t0 = layout.time[first], T = layout.time[s] - t0;
     const Eigen::Vector3d release = positionAt(s);
     const Eigen::Vector3d v = (positionAt(s + 1) - release) / (layout.time[s + 1] - layout.time[s]);
-    SliceChain chain(model.robotQ);
-    for (int t = first; t < s; ++t) {
-      if (layout.epoch[t] != layout.epoch[s - 1]) continue;
-      const auto& cfg = ctx->config(t);
-      const int n = ctx->numQ(t);
-      const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
-      Eigen::VectorXd q = chain.start(line);
-      const double a = (layout.time[t] - t0) / T;
+    followPoint(x, f, Eigen::Vector3d::Zero(), first, s, layout.epoch[s - 1], [&](double time) {
+      const double a = (time - t0) / T;
       const double h01 = a * a * (3 - 2 * a), h11 = a * a * (a - 1);
-      geometry::SceneState st(cfg);
-      st.setQ(line);
-      geometry::Pose target = st.pose(f);
-      target.pos = (1 - h01) * start + h01 * release + h11 * T * v;
+      Eigen::Vector3d p = (1 - h01) * start + h01 * release + h11 * T * v;
       // Only a downward release may swing from above: a hand rising to the release would
       // come from below it (through the table, for an object picked up from it). Raising
       // the release point instead (to where the swing stays above the pick-up height, the
       // flight re-drawn from there) lost more P3s than it won (docs/pathopt.md).
-      if (v.z() > 0) target.pos.z() = (1 - h01) * start.z() + h01 * release.z();
-      const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
-      st.setQ(q);
-      reachPose(st, f, target, model.robotQ, lo, hi, q);
-      x.segment(layout.varOffset[t], n) = q;
-      chain.solved(line, q);
+      if (v.z() > 0) p.z() = (1 - h01) * start.z() + h01 * release.z();
+      return p;
+    });
+  }
+}
+
+void PathProblem::Impl::followPoint(Eigen::VectorXd& x, int frame, const Eigen::Vector3d& local,
+                                    int from, int to, int epoch,
+                                    const std::function<Eigen::Vector3d(double)>& point) const {
+  SliceChain chain(model.robotQ);
+  for (int t = from; t < to; ++t) {
+    if (layout.epoch[t] != epoch) continue;
+    const auto& cfg = ctx->config(t);
+    const int n = ctx->numQ(t);
+    const Eigen::VectorXd line = x.segment(layout.varOffset[t], n);
+    Eigen::VectorXd q = chain.start(line);
+    geometry::SceneState st(cfg);
+    st.setQ(line);
+    geometry::Pose target = st.pose(frame);
+    target.pos = point(layout.time[t]) - target.rot * local;
+    const Eigen::VectorXd lo = cfg.qLower(), hi = cfg.qUpper();
+    st.setQ(q);
+    reachPose(st, frame, target, model.robotQ, lo, hi, q);
+    x.segment(layout.varOffset[t], n) = q;
+    chain.solved(line, q);
+  }
+}
+
+void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
+  // P2 holds the robot at rest at its keyframes, so the interpolated start brings a held
+  // striker to the contact from wherever the joint-space line comes from, at no speed along
+  // the struck object's new velocity: the restitution bound (the velocity the exchange adds
+  // is at most twice the closing speed) is then violated by the whole velocity, and P3 has
+  // to invent the swing, turning the approach by up to 90 degrees. Here the striker's
+  // contact point follows the cubic from rest at the start of its phase to the contact,
+  // arriving at kHitApproach times the struck object's velocity just after the exchange (a
+  // coefficient of restitution of 1 / kHitApproach - 1 for a striker the robot moves), and
+  // after it the mirrored cubic to the next keyframe; the robot joints follow slice by slice.
+  constexpr double kHitApproach = 2.0 / 3.0;
+  const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
+  auto positionAt = [&](int t, int f) {
+    geometry::SceneState st(ctx->config(t));
+    st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
+    return Eigen::Vector3d(st.pose(f).pos);
+  };
+  for (int j = 0; j < model.numSteps; ++j) {
+    const int s = layout.switchSlice[j];
+    const int first = j == 0 ? 0 : layout.switchSlice[j - 1];
+    if (s < 2 || s + 1 >= layout.numSlices || first < 0 || first >= s - 1) continue;
+    for (const auto& c : model.constraints[j]) {
+      if (c.predicate != Predicate::kImpulse) continue;
+      const int a = c.frames[0], b = c.frames[1];
+      const auto& heldCfg = ctx->config(s - 1);
+      const FrameMode& held = mode(s - 1, heldCfg.bodyRoot(a));
+      if (held.kind != ModeKind::kStable || held.parent < 0) continue;
+      bool moved = false;  // held by something the robot moves
+      for (int d : heldCfg.dofsOf(held.parent)) moved = moved || robot.count(d) > 0;
+      if (!moved) continue;
+      const Eigen::Vector3d v = kHitApproach * (positionAt(s + 1, b) - positionAt(s, b)) /
+                                (layout.time[s + 1] - layout.time[s]);
+      // The striker's contact point (its witness point at the contact slice, fixed in its
+      // frame) is what follows the cubic; the frame's rotation stays the line's. (A long
+      // striker meets the object with its end while the line turns it: its origin may even
+      // move away from the object.)
+      auto pointAt = [&](int t, const Eigen::Vector3d& local) {
+        geometry::SceneState st(ctx->config(t));
+        st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
+        return Eigen::Vector3d(st.pose(a).pos + st.pose(a).rot * local);
+      };
+      Eigen::Vector3d contactLocal;
+      {
+        geometry::SceneState st(ctx->config(s));
+        st.setQ(x.segment(layout.varOffset[s], ctx->numQ(s)));
+        const collision::DistanceResult d = collision::frameDistance(st, a, b);
+        contactLocal = st.pose(a).rot.conjugate() * (d.pointA - st.pose(a).pos);
+      }
+      const Eigen::Vector3d start = pointAt(first, contactLocal), contact = pointAt(s, contactLocal);
+      const double t0 = layout.time[first], T = layout.time[s] - t0;
+      followPoint(x, a, contactLocal, first + 1, s, layout.epoch[s - 1], [&](double time) {
+        const double u = (time - t0) / T;
+        const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+        Eigen::Vector3d p = (1 - h01) * start + h01 * contact + h11 * T * v;
+        // As for throws: only a downward strike may swing from above (a striker rising to
+        // the contact would come from below it, through the table it was picked up from).
+        if (v.z() > 0) p.z() = (1 - h01) * start.z() + h01 * contact.z();
+        return p;
+      });
+      // Follow-through: from the contact at that velocity, slowing to the phase's next
+      // keyframe (the mirrored cubic), instead of stopping dead in the contact slice.
+      const FrameMode& after = mode(s, ctx->config(s).bodyRoot(a));
+      if (after.kind != ModeKind::kStable || after.parent != held.parent) continue;
+      const int last = j + 1 < model.numSteps ? layout.switchSlice[j + 1] : layout.numSlices - 1;
+      if (last <= s + 1) continue;
+      const Eigen::Vector3d next = pointAt(last, contactLocal);
+      const double T2 = layout.time[last] - layout.time[s];
+      followPoint(x, a, contactLocal, s + 1, last, layout.epoch[s], [&](double time) {
+        const double u = (time - layout.time[s]) / T2;
+        const double h01 = u * u * (3 - 2 * u), h10 = u * (1 - u) * (1 - u);
+        Eigen::Vector3d p = (1 - h01) * contact + h01 * next + h10 * T2 * v;
+        // A downward strike does not follow through into what it struck on.
+        if (v.z() < 0) p.z() = (1 - h01) * contact.z() + h01 * next.z();
+        return p;
+      });
     }
   }
 }

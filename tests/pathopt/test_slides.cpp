@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "optim/problem.hpp"
+#include "io/scene_loader.hpp"
 #include "pathopt/bound.hpp"
 #include "pathopt/path_problem.hpp"
 #include "test_programs.hpp"
@@ -90,6 +91,30 @@ TEST(PhysicsSlides, PathBoundSlidesWithoutTurning) {
     EXPECT_LT(r.slices[t].poses[b].rot.angularDistance(r.slices[0].poses[b].rot), 1e-6)
         << "slice " << t;
   }
+}
+
+TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
+  // RSS'18 p1's hitSlide: the right arm pulls the ball towards the robot with the hook's tip,
+  // the left gripper takes it. P2 holds the robot still at its keyframes; on the joint-space
+  // line between them the tip reaches the ball sideways, at no speed along the ball's new
+  // velocity, and P3 stalls on the restitution bound. With the wind-up (the tip's contact
+  // point swung into the hit at 2/3 of the ball's velocity, and following through) P3 is
+  // feasible from the same P2 point.
+  const geometry::Scene scene =
+      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p1/scene.yaml");
+  const Skeleton skeleton{{grasp("gripperR", "stick"), hitSlide("stickTip", "redBall", "table"),
+                           grasp("gripperL", "redBall")}};
+  PathOptions o;
+  const BoundResult p2 = solveBound(scene, skeleton, BoundLevel::kSequence, o);
+  ASSERT_TRUE(p2.feasible) << p2.briefReport();
+  const BoundResult swing = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  EXPECT_TRUE(swing.feasible) << swing.briefReport();
+  o.hitWindUp = false;
+  const BoundResult line = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  EXPECT_FALSE(line.feasible) << line.briefReport();
+  ASSERT_FALSE(line.worstTerms.empty());
+  EXPECT_EQ(line.worstTerms.front().first.rfind("restitution:stickTip,redBall@", 0), 0u)
+      << line.briefReport();
 }
 
 }  // namespace
