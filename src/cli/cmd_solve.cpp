@@ -121,7 +121,8 @@ int run(int argc, char** argv) {
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
-       noKeepFeasible = false, noHitWindUp = false;
+       noKeepFeasible = false;
+  std::string hitWindUp = "both";
   double pushCone = pathopt::PathOptions().pushNormalCone;
   std::string curvature = "exact", traceLevelsText;
   std::string p3ScheduleText = scheduleText(pathopt::PathOptions().pathViolationSchedule);
@@ -220,10 +221,12 @@ int run(int argc, char** argv) {
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
-  args.flag("no-hit-wind-up", &noHitWindUp,
-            "P3 starts a hit by a held striker on the joint-space line between P2's still "
-            "keyframes instead of swinging the striker into the contact (PathOptions::"
-            "hitWindUp off; docs/pathopt.md)");
+  args.option("hit-wind-up", &hitWindUp,
+              "P3's start of a hit by a held striker: its contact point swung into the hit "
+              "(contact), its frame's origin (origin), contact and then origin when the first "
+              "P3 fails (both), or the joint-space line between P2's still keyframes (off) "
+              "(PathOptions::hitWindUp, hitWindUpAtOrigin, hitWindUpRetry; docs/pathopt.md)",
+              {"both", "contact", "origin", "off"});
   args.flag("smooth-path", &smoothPath,
             "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
@@ -318,7 +321,9 @@ int run(int argc, char** argv) {
   po.angularSwitchRule = !linearSwitchRule;
   po.pushNormalCone = pushCone;
   po.keepFeasibleIterate = !noKeepFeasible;
-  po.hitWindUp = !noHitWindUp;
+  po.hitWindUp = hitWindUp != "off";
+  po.hitWindUpAtOrigin = hitWindUp == "origin";
+  po.hitWindUpRetry = hitWindUp == "both";
   po.solver.progressIterations = progressIterations;
   po.pathProgressIterations = p3ProgressIterations;
   po.pathViolationSchedule = p3Schedule;

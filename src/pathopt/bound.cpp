@@ -396,6 +396,28 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
         auto full = [&](const PathProblem& from, const Eigen::VectorXd& fromX) {
           BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &from, &fromX, left());
           recheck(rp, o, from, fromX);
+          // The two wind-ups of a held striker win on different skeletons at about even
+          // odds: a failed P3 gets the other one.
+          if (!rp.feasible && o.hitWindUp && o.hitWindUpRetry && coarse.hasHeldStrikes() &&
+              (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
+            PathOptions other = o;
+            other.hitWindUpAtOrigin = !o.hitWindUpAtOrigin;
+            BoundResult r2 = solveLevel(scene, skeleton, BoundLevel::kPath, other, &from, &fromX, left());
+            recheck(r2, other, from, fromX);
+            std::vector<std::string> attempts = rp.attempts;
+            attempts.push_back(attemptLine(std::string("the striker's ") +
+                                               (other.hitWindUpAtOrigin ? "origin" : "contact point") +
+                                               " wound up instead",
+                                           r2));
+            const int iterations = rp.iterations + r2.iterations;
+            if (r2.feasible) {
+              r2.message += std::string(" (the striker's ") +
+                            (other.hitWindUpAtOrigin ? "origin" : "contact point") + " wound up)";
+              rp = std::move(r2);
+            }
+            rp.attempts = std::move(attempts);
+            rp.iterations = iterations;
+          }
           return rp;
         };
         int extra = coarseIterations;

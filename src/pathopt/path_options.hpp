@@ -219,6 +219,14 @@ struct PathOptions {
   /// joint-space line between P2's still keyframes, which approaches from any direction at
   /// no speed and violates the restitution bound by the struck object's whole velocity.
   bool hitWindUp = true;
+  /// The wind-up moves the striker's frame origin along the cubic instead of its contact
+  /// point (the contact point then swept by the line's turn). Neither start is the better one
+  /// on every skeleton (docs/pathopt.md, session 14).
+  bool hitWindUpAtOrigin = false;
+  /// When P3 of a skeleton with a held striker's hit ends infeasible, it is solved once more
+  /// from the same P2 point with the other wind-up (hitWindUpAtOrigin flipped), time
+  /// permitting.
+  bool hitWindUpRetry = true;
   /// P2: weight of the throw-swing cost (internal::ThrowSwing; 0 = off): the keyframe that
   /// releases a thrown object lies half the release velocity times the phase's duration
   /// beyond the keyframe that starts the phase, as for a swing from rest with constant

@@ -122,6 +122,9 @@ struct PathProblem::Impl {
   /// that swing the striker from rest to the contact at a velocity that lets the exchange
   /// give the struck object its velocity (PathOptions::hitWindUp).
   void windUpHits(Eigen::VectorXd& x) const;
+  /// Whether the striker `a` of an impulse at step j's switch is held, just before it, by
+  /// something the robot moves (its body's parent then).
+  int heldStrikerParent(int j, int a) const;
   /// The wind-ups' common step: over slices from..to-1 of `epoch`, the robot joints (damped
   /// least squares, slice after slice) that put the point `local` of `frame` (in its frame)
   /// at point(time), the frame keeping its rotation on the interpolated start.
@@ -1179,6 +1182,24 @@ void PathProblem::Impl::followPoint(Eigen::VectorXd& x, int frame, const Eigen::
   }
 }
 
+int PathProblem::Impl::heldStrikerParent(int j, int a) const {
+  const auto& cfg = model.configs[j];
+  const FrameMode& held = model.modes[j][cfg.bodyRoot(a)];
+  if (held.kind != ModeKind::kStable || held.parent < 0) return -1;
+  const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
+  for (int d : cfg.dofsOf(held.parent))
+    if (robot.count(d)) return held.parent;
+  return -1;
+}
+
+bool PathProblem::hasHeldStrikes() const {
+  const Impl& I = *impl_;
+  for (int j = 0; j < I.model.numSteps; ++j)
+    for (const auto& c : I.model.constraints[j])
+      if (c.predicate == Predicate::kImpulse && I.heldStrikerParent(j, c.frames[0]) >= 0) return true;
+  return false;
+}
+
 void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
   // P2 holds the robot at rest at its keyframes, so the interpolated start brings a held
   // striker to the contact from wherever the joint-space line comes from, at no speed along
@@ -1190,7 +1211,6 @@ void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
   // coefficient of restitution of 1 / kHitApproach - 1 for a striker the robot moves), and
   // after it the mirrored cubic to the next keyframe; the robot joints follow slice by slice.
   constexpr double kHitApproach = 2.0 / 3.0;
-  const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
   auto positionAt = [&](int t, int f) {
     geometry::SceneState st(ctx->config(t));
     st.setQ(x.segment(layout.varOffset[t], ctx->numQ(t)));
@@ -1203,12 +1223,8 @@ void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
     for (const auto& c : model.constraints[j]) {
       if (c.predicate != Predicate::kImpulse) continue;
       const int a = c.frames[0], b = c.frames[1];
-      const auto& heldCfg = ctx->config(s - 1);
-      const FrameMode& held = mode(s - 1, heldCfg.bodyRoot(a));
-      if (held.kind != ModeKind::kStable || held.parent < 0) continue;
-      bool moved = false;  // held by something the robot moves
-      for (int d : heldCfg.dofsOf(held.parent)) moved = moved || robot.count(d) > 0;
-      if (!moved) continue;
+      const int parent = heldStrikerParent(j, a);
+      if (parent < 0) continue;
       const Eigen::Vector3d v = kHitApproach * (positionAt(s + 1, b) - positionAt(s, b)) /
                                 (layout.time[s + 1] - layout.time[s]);
       // The striker's contact point (its witness point at the contact slice, fixed in its
@@ -1227,6 +1243,7 @@ void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
         const collision::DistanceResult d = collision::frameDistance(st, a, b);
         contactLocal = st.pose(a).rot.conjugate() * (d.pointA - st.pose(a).pos);
       }
+      if (options.hitWindUpAtOrigin) contactLocal.setZero();
       const Eigen::Vector3d start = pointAt(first, contactLocal), contact = pointAt(s, contactLocal);
       const double t0 = layout.time[first], T = layout.time[s] - t0;
       followPoint(x, a, contactLocal, first + 1, s, layout.epoch[s - 1], [&](double time) {
@@ -1241,7 +1258,7 @@ void PathProblem::Impl::windUpHits(Eigen::VectorXd& x) const {
       // Follow-through: from the contact at that velocity, slowing to the phase's next
       // keyframe (the mirrored cubic), instead of stopping dead in the contact slice.
       const FrameMode& after = mode(s, ctx->config(s).bodyRoot(a));
-      if (after.kind != ModeKind::kStable || after.parent != held.parent) continue;
+      if (after.kind != ModeKind::kStable || after.parent != parent) continue;
       const int last = j + 1 < model.numSteps ? layout.switchSlice[j + 1] : layout.numSlices - 1;
       if (last <= s + 1) continue;
       const Eigen::Vector3d next = pointAt(last, contactLocal);

@@ -80,6 +80,9 @@ class PathProblem {
   double sliceTime(int t) const;
   /// Per skeleton step, the slice of its switch (-1 when this level has none).
   const std::vector<int>& switchSlices() const;
+  /// Whether some impulse of the skeleton is given by a striker the robot holds (the hits
+  /// PathOptions::hitWindUp swings).
+  bool hasHeldStrikes() const;
   /// Group of term i of problem() (e.g. "control", "touch", "impulse", "collision").
   const std::string& termGroup(int i) const;
   /// Violation of the terms that depend on no variable (evaluated once at build time).

@@ -207,8 +207,8 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
 }
 
 // --linear-switch-rule and --no-keep-feasible reach the bounds and the summary: the linear
-// rule lets the hand turn as it grasps and places the box, a cheaper path. (--no-hit-wind-up
-// is recorded with them; this skeleton has no hit for it to change.)
+// rule lets the hand turn as it grasps and places the box, a cheaper path. (--hit-wind-up is
+// recorded with them; this skeleton has no hit for it to change.)
 TEST_F(SolveCli, TheSwitchRuleAndKeepFeasibleFlagsReachTheBoundsAndTheSummary) {
   auto p3Cost = [](const json& s) {
     for (const auto& e : s["evaluations"])
@@ -223,17 +223,17 @@ TEST_F(SolveCli, TheSwitchRuleAndKeepFeasibleFlagsReachTheBoundsAndTheSummary) {
   json s = summary();
   EXPECT_EQ(s["settings"]["linear-switch-rule"], "false");
   EXPECT_EQ(s["settings"]["no-keep-feasible"], "false");
-  EXPECT_EQ(s["settings"]["no-hit-wind-up"], "false");
+  EXPECT_EQ(s["settings"]["hit-wind-up"], "both");
   const double whole = p3Cost(s);
   std::vector<std::string> args = skeleton;
-  args.insert(args.end(), {"--linear-switch-rule", "--no-keep-feasible", "--no-hit-wind-up"});
+  args.insert(args.end(), {"--linear-switch-rule", "--no-keep-feasible", "--hit-wind-up", "off"});
   o = solve("box-on-tray", "mbts", args);
   ASSERT_TRUE(o.exited);
   ASSERT_EQ(o.exitCode, 0) << err();
   s = summary();
   EXPECT_EQ(s["settings"]["linear-switch-rule"], "true");
   EXPECT_EQ(s["settings"]["no-keep-feasible"], "true");
-  EXPECT_EQ(s["settings"]["no-hit-wind-up"], "true");
+  EXPECT_EQ(s["settings"]["hit-wind-up"], "off");
   const double linear = p3Cost(s);
   ASSERT_GT(whole, 0);
   ASSERT_GT(linear, 0);

@@ -1,7 +1,8 @@
 // Puzzles end to end on the real path optimisation: each hand-written skeleton is feasible at
 // P3 and its trajectory passes verify; the search finds a verified solution. What solves in
-// seconds (RSS'18 p4 and relay-throw, and p1's hand-written skeleton) always runs; the rest
-// takes minutes or does not solve yet (docs/lgp.md) and runs when CORVID_PUZZLE_TESTS=1.
+// seconds always runs: the search on every puzzle but RSS'18 p6 (1-6 s each since session
+// 14's hit wind-up), the hand-written skeletons of p4 and relay-throw. The rest (p6, and the
+// designed pushes, whose P3s fail; docs/lgp.md) runs when CORVID_PUZZLE_TESTS=1.
 // Solves get generous time limits: the bound solves are deterministic (CPU-second limits)
 // and so is the search until its wall-clock limit cuts it.
 #include <gtest/gtest.h>
@@ -49,6 +50,9 @@ bool enabled(const std::string& dir) {
   const char* v = std::getenv("CORVID_PUZZLE_TESTS");
   return v && std::string(v) == "1";
 }
+
+/// Whether the search test of a puzzle runs: every puzzle the search solves in seconds.
+bool searchEnabled(const std::string& dir) { return dir != "rss18/p6" || enabled(dir); }
 
 pathopt::PathOptions generousLimits() {
   pathopt::PathOptions o;
@@ -98,7 +102,7 @@ TEST_P(Puzzle, HandWrittenSkeletonIsFeasibleAtP3AndVerifies) {
 
 TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
   const auto& ps = testing::puzzleSkeletons()[GetParam()];
-  if (!enabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
+  if (!searchEnabled(ps.dir)) GTEST_SKIP() << "set CORVID_PUZZLE_TESTS=1 to run the physical puzzle solves";
   Loaded l = load(ps.dir);
   PathoptEvaluator ev(l.scene, l.task, generousLimits());
   SearchOptions o;

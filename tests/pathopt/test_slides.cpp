@@ -107,6 +107,7 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   PathOptions o;
   const BoundResult p2 = solveBound(scene, skeleton, BoundLevel::kSequence, o);
   ASSERT_TRUE(p2.feasible) << p2.briefReport();
+  o.hitWindUpRetry = false;  // the contact point's wind-up alone
   const BoundResult swing = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
   EXPECT_TRUE(swing.feasible) << swing.briefReport();
   o.hitWindUp = false;
@@ -115,6 +116,30 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   ASSERT_FALSE(line.worstTerms.empty());
   EXPECT_EQ(line.worstTerms.front().first.rfind("restitution:stickTip,redBall@", 0), 0u)
       << line.briefReport();
+}
+
+TEST(PhysicsSlides, AFailedP3WithAHeldStrikerTriesTheOtherWindUp) {
+  // push-to-pad's hitSlide of the box with the whole stick: from this P2 point the contact
+  // point's wind-up fails (the touch row ends centimetres off) and the origin's succeeds.
+  // hitWindUpRetry solves P3 with the second after the first fails.
+  const geometry::Scene scene =
+      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/puzzles/push-to-pad/scene.yaml");
+  const Skeleton skeleton{{grasp("gripperR", "stick"), hitSlide("stick", "box", "table"),
+                           land("box", "pad")}};
+  PathOptions o;
+  const BoundResult p2 = solveBound(scene, skeleton, BoundLevel::kSequence, o);
+  ASSERT_TRUE(p2.feasible) << p2.briefReport();
+  o.hitWindUpRetry = false;
+  const BoundResult contact = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  EXPECT_FALSE(contact.feasible) << contact.briefReport();
+  o.hitWindUpAtOrigin = true;
+  const BoundResult origin = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  EXPECT_TRUE(origin.feasible) << origin.briefReport();
+  o = PathOptions();
+  const BoundResult both = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  EXPECT_TRUE(both.feasible) << both.briefReport();
+  EXPECT_NE(both.message.find("(the striker's origin wound up)"), std::string::npos) << both.message;
+  EXPECT_EQ(both.iterations, contact.iterations + origin.iterations);
 }
 
 }  // namespace
