@@ -397,9 +397,15 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &from, &fromX, left());
           recheck(rp, o, from, fromX);
           // The two wind-ups of a held striker win on different skeletons at about even
-          // odds: a failed P3 gets the other one.
-          if (!rp.feasible && o.hitWindUp && o.hitWindUpRetry && coarse.hasHeldStrikes() &&
-              (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
+          // odds: a P3 that failed at the exchange (its worst row the impulse, the
+          // restitution bound or the touch) gets the other one. Failures elsewhere (a
+          // flight's gravity, a later grasp) were never repaired by it (docs/pathopt.md).
+          const std::string worst = rp.worstTerms.empty() ? "" : rp.worstTerms.front().first;
+          const bool atTheExchange = worst.rfind("impulse:", 0) == 0 ||
+                                     worst.rfind("restitution:", 0) == 0 ||
+                                     worst.rfind("touch:", 0) == 0;
+          if (!rp.feasible && atTheExchange && o.hitWindUp && o.hitWindUpRetry &&
+              coarse.hasHeldStrikes() && (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
             PathOptions other = o;
             other.hitWindUpAtOrigin = !o.hitWindUpAtOrigin;
             BoundResult r2 = solveLevel(scene, skeleton, BoundLevel::kPath, other, &from, &fromX, left());

@@ -223,9 +223,9 @@ struct PathOptions {
   /// point (the contact point then swept by the line's turn). Neither start is the better one
   /// on every skeleton (docs/pathopt.md, session 14).
   bool hitWindUpAtOrigin = false;
-  /// When P3 of a skeleton with a held striker's hit ends infeasible, it is solved once more
-  /// from the same P2 point with the other wind-up (hitWindUpAtOrigin flipped), time
-  /// permitting.
+  /// When P3 of a skeleton with a held striker's hit ends infeasible with its worst row at
+  /// an exchange (impulse, restitution, touch), it is solved once more from the same P2
+  /// point with the other wind-up (hitWindUpAtOrigin flipped), time permitting.
   bool hitWindUpRetry = true;
   /// P2: weight of the throw-swing cost (internal::ThrowSwing; 0 = off): the keyframe that
   /// releases a thrown object lies half the release velocity times the phase's duration
