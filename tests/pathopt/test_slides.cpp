@@ -1,10 +1,14 @@
 // Slides after a hit: translational (the struck object keeps its orientation, as in flight)
-// and, on the P2 keyframes, one velocity from the hit to the end of the slide.
+// and, on the P2 keyframes, one velocity from the hit to the end of the slide; and P3's start
+// of a hit by a held striker (the wind-up), on two puzzle scenes.
 
 #include <gtest/gtest.h>
 
-#include "optim/problem.hpp"
+#include <string>
+#include <utility>
+
 #include "io/scene_loader.hpp"
+#include "optim/problem.hpp"
 #include "pathopt/bound.hpp"
 #include "pathopt/path_problem.hpp"
 #include "test_programs.hpp"
@@ -93,6 +97,21 @@ TEST(PhysicsSlides, PathBoundSlidesWithoutTurning) {
   }
 }
 
+/// A puzzle's scene (problems/DIR/scene.yaml), a skeleton there and its P2 point with the
+/// default options: the start of the P3 solves below.
+struct PuzzleStart {
+  geometry::Scene scene;
+  Skeleton skeleton;
+  BoundResult p2;
+  PuzzleStart(const std::string& dir, Skeleton sk)
+      : scene(io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/" + dir + "/scene.yaml")),
+        skeleton(std::move(sk)),
+        p2(solveBound(scene, skeleton, BoundLevel::kSequence, PathOptions())) {}
+  BoundResult path(const PathOptions& o) const {
+    return solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  }
+};
+
 TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   // RSS'18 p1's hitSlide: the right arm pulls the ball towards the robot with the hook's tip,
   // the left gripper takes it. P2 holds the robot still at its keyframes; on the joint-space
@@ -100,18 +119,16 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   // velocity, and P3 stalls on the restitution bound. With the wind-up (the tip's contact
   // point swung into the hit at 2/3 of the ball's velocity, and following through) P3 is
   // feasible from the same P2 point.
-  const geometry::Scene scene =
-      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/rss18/p1/scene.yaml");
-  const Skeleton skeleton{{grasp("gripperR", "stick"), hitSlide("stickTip", "redBall", "table"),
-                           grasp("gripperL", "redBall")}};
+  const PuzzleStart p("rss18/p1", {{grasp("gripperR", "stick"),
+                                     hitSlide("stickTip", "redBall", "table"),
+                                     grasp("gripperL", "redBall")}});
+  ASSERT_TRUE(p.p2.feasible) << p.p2.briefReport();
   PathOptions o;
-  const BoundResult p2 = solveBound(scene, skeleton, BoundLevel::kSequence, o);
-  ASSERT_TRUE(p2.feasible) << p2.briefReport();
   o.hitWindUpRetry = false;  // the contact point's wind-up alone
-  const BoundResult swing = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  const BoundResult swing = p.path(o);
   EXPECT_TRUE(swing.feasible) << swing.briefReport();
   o.hitWindUp = false;
-  const BoundResult line = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  const BoundResult line = p.path(o);
   EXPECT_FALSE(line.feasible) << line.briefReport();
   ASSERT_FALSE(line.worstTerms.empty());
   EXPECT_EQ(line.worstTerms.front().first.rfind("restitution:stickTip,redBall@", 0), 0u)
@@ -122,21 +139,17 @@ TEST(PhysicsSlides, AFailedP3WithAHeldStrikerTriesTheOtherWindUp) {
   // push-to-pad's hitSlide of the box with the whole stick: from this P2 point the contact
   // point's wind-up fails (the touch row ends centimetres off) and the origin's succeeds.
   // hitWindUpRetry solves P3 with the second after the first fails.
-  const geometry::Scene scene =
-      io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/puzzles/push-to-pad/scene.yaml");
-  const Skeleton skeleton{{grasp("gripperR", "stick"), hitSlide("stick", "box", "table"),
-                           land("box", "pad")}};
+  const PuzzleStart p("puzzles/push-to-pad", {{grasp("gripperR", "stick"),
+                                                hitSlide("stick", "box", "table"), land("box", "pad")}});
+  ASSERT_TRUE(p.p2.feasible) << p.p2.briefReport();
   PathOptions o;
-  const BoundResult p2 = solveBound(scene, skeleton, BoundLevel::kSequence, o);
-  ASSERT_TRUE(p2.feasible) << p2.briefReport();
   o.hitWindUpRetry = false;
-  const BoundResult contact = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  const BoundResult contact = p.path(o);
   EXPECT_FALSE(contact.feasible) << contact.briefReport();
   o.hitWindUpAtOrigin = true;
-  const BoundResult origin = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  const BoundResult origin = p.path(o);
   EXPECT_TRUE(origin.feasible) << origin.briefReport();
-  o = PathOptions();
-  const BoundResult both = solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
+  const BoundResult both = p.path(PathOptions());
   EXPECT_TRUE(both.feasible) << both.briefReport();
   EXPECT_NE(both.message.find("(the striker's origin wound up)"), std::string::npos) << both.message;
   EXPECT_EQ(both.iterations, contact.iterations + origin.iterations);
