@@ -111,6 +111,7 @@ int run(int argc, char** argv) {
   int coarsePath = pathopt::PathOptions().coarsePathSlices;
   double throwSwing = pathopt::PathOptions().throwSwingWeight;
   int progressIterations = pathopt::PathOptions().solver.progressIterations;
+  int keptPatience = pathopt::PathOptions().solver.keptPatience;
 #ifdef CORVID_LGP_HAVE_PATHOPT
   int poseRestarts = pathopt::PathOptions{}.restarts;
 #else
@@ -221,6 +222,11 @@ int run(int argc, char** argv) {
   args.flag("no-keep-feasible", &noKeepFeasible,
             "a bound solve returns where Ipopt ended even when it passed a feasible iterate "
             "and left it (PathOptions::keepFeasibleIterate off; docs/pathopt.md)");
+  args.option("kept-patience", &keptPatience,
+              "a bound solve that has a feasible iterate ends with it once this many "
+              "iterations brought no better one (optim::SolverOptions::keptPatience; 0 = "
+              "never: the solve runs on to its other stops; docs/pathopt.md)",
+              0, 100000);
   args.option("hit-wind-up", &hitWindUp,
               "P3's start of a hit by a held striker: its contact point swung into the hit "
               "(contact), its frame's origin (origin), contact and then origin when the first "
@@ -321,6 +327,7 @@ int run(int argc, char** argv) {
   po.angularSwitchRule = !linearSwitchRule;
   po.pushNormalCone = pushCone;
   po.keepFeasibleIterate = !noKeepFeasible;
+  po.solver.keptPatience = keptPatience;
   po.hitWindUp = hitWindUp != "off";
   po.hitWindUpAtOrigin = hitWindUp == "origin";
   po.hitWindUpRetry = hitWindUp == "both";

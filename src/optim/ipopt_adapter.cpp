@@ -345,6 +345,11 @@ bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index
       keptIteration_ = iter;
     }
   }
+  if (options_.keptPatience > 0 && keptIteration_ >= 0 &&
+      iter - keptIteration_ >= options_.keptPatience) {
+    keptPatienceOut_ = true;
+    return false;
+  }
   if (options_.iterationObserver) {
     IterationInfo info;
     info.iteration = iter;

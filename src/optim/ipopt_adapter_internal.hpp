@@ -56,6 +56,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool stallSumOk() const;
   bool noProgress() const { return noProgress_; }
   bool aboveSchedule() const { return aboveSchedule_; }
+  bool keptPatienceOut() const { return keptPatienceOut_; }
   int iterations() const { return iterations_; }
   bool hasFinal() const { return hasFinal_; }
   const Eigen::VectorXd& finalX() const { return finalX_; }
@@ -106,6 +107,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool stalled_ = false;
   bool noProgress_ = false;
   bool aboveSchedule_ = false;
+  bool keptPatienceOut_ = false;
   double bestViolation_ = std::numeric_limits<double>::infinity();
   std::vector<double> violationHistory_;  // inf_pr of consecutive regular-mode iterations
   std::vector<double> objectiveHistory_;  // objective of consecutive feasible iterations

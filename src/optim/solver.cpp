@@ -79,6 +79,7 @@ std::string SolverOptions::validate() const {
   if (std::isnan(timeLimit)) out << "timeLimit is NaN. ";
   if (stallIterations < 0) out << "stallIterations must be >= 0. ";
   if (progressIterations < 0) out << "progressIterations must be >= 0. ";
+  if (keptPatience < 0) out << "keptPatience must be >= 0. ";
   if (!(progressFactor > 0 && progressFactor <= 1)) out << "progressFactor must be in (0, 1]. ";
   for (const auto& [iteration, violation] : violationSchedule)
     if (iteration < 0 || !(violation >= 0))
@@ -283,6 +284,10 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
     result.status = SolverStatus::kInfeasible;
     result.message = "violation above schedule";
   }
+  if (status == Ipopt::User_Requested_Stop && nlp->keptPatienceOut()) {
+    result.status = SolverStatus::kInfeasible;
+    result.message = "none better in " + std::to_string(options.keptPatience) + " iterations";
+  }
   result.iterations = nlp->iterations();
   if (nlp->hasFinal()) {
     result.x = nlp->finalX();
@@ -305,14 +310,16 @@ SolverResult solve(const Problem& problem, const Eigen::VectorXd& x0,
   };
   const bool finalOk = evaluateAt(result.x);
   if (options.keepFeasibleSum > 0 && nlp->keptIteration() >= 0 &&
-      (!finalOk ||
+      (!finalOk || nlp->keptPatienceOut() ||
        result.violation.equalitySum + result.violation.inequalitySum > options.keepFeasibleSum)) {
     const double left = finalOk ? result.violation.equalitySum + result.violation.inequalitySum
                                 : std::numeric_limits<double>::quiet_NaN();
     if (evaluateAt(nlp->keptX())) {
-      char note[160];
+      char note[200];
       std::snprintf(note, sizeof note,
-                    "feasible iterate kept (iteration %d; the solve ended %s at violation %.3g)",
+                    nlp->keptPatienceOut()
+                        ? "feasible iterate kept (iteration %d; %s, the last at violation %.3g)"
+                        : "feasible iterate kept (iteration %d; the solve ended %s at violation %.3g)",
                     nlp->keptIteration(), result.message.c_str(), left);
       result.status = SolverStatus::kConverged;
       result.message = note;

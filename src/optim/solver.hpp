@@ -70,6 +70,13 @@ struct SolverOptions {
   /// 21 of 74, 0.93 at the end). The kept point has no multipliers (result.multipliers is
   /// empty). 0 disables.
   double keepFeasibleSum = 0;
+  /// With keepFeasibleSum: end the solve, returning the kept iterate, once keptPatience
+  /// iterations have passed without a better one (message "feasible iterate kept (iteration
+  /// K; none better in P iterations)"). A solve that stays feasible and keeps lowering its
+  /// objective renews the kept iterate every iteration and is not cut; one that left the
+  /// feasible set for a lower objective rarely comes back to a better feasible point
+  /// (docs/pathopt.md, session 15). 0 disables.
+  int keptPatience = 0;
   /// Give up, reporting local infeasibility ("violation stalled"), once the smallest
   /// constraint violation (inf_pr) of the last progressIterations iterations is above
   /// progressViolation and not below progressFactor times the smallest one before them. For

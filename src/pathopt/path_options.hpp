@@ -109,7 +109,10 @@ struct PathOptions {
   /// Gauss-Newton Hessian Ipopt may cycle next to a feasible optimum), and the no-progress
   /// stop after 30 iterations without halving the violation (50 before session 9: 87 % of
   /// the P3 seconds of the puzzle runs went to infeasible P3s; with 30 the search runs
-  /// about 1.5x the P3s in 60 s and finds more solutions, docs/pathopt.md "Session 9").
+  /// about 1.5x the P3s in 60 s and finds more solutions, docs/pathopt.md "Session 9"), and
+  /// the kept iterate's patience of 15 iterations (a solve that left its best feasible
+  /// iterate ends with it 15 iterations later: in two puzzle runs, 37 feasible P3s spent a
+  /// median of 50 further iterations without a better one; docs/pathopt.md "Session 15").
   optim::SolverOptions solver = defaultSolverOptions();
 
   static optim::SolverOptions defaultSolverOptions() {
@@ -121,6 +124,7 @@ struct PathOptions {
     s.stallRelativeDecrease = 1e-4;
     s.stallConstraintTolerance = 1e-4;
     s.progressIterations = 30;
+    s.keptPatience = 15;
     return s;
   }
   /// Add the curvature of every nonlinear constraint (equalities, and inequalities with a

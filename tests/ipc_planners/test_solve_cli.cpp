@@ -204,6 +204,10 @@ TEST_F(SolveCli, TheCurvatureAndSmoothPathFlagsReachTheBoundsAndTheSummary) {
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.exitCode, 2) << err();
   EXPECT_NE(err().find("--progress-iterations"), std::string::npos) << err();
+  o = solve("box-on-tray", "mbts", {"--kept-patience", "-2"});
+  ASSERT_TRUE(o.exited);
+  EXPECT_EQ(o.exitCode, 2) << err();
+  EXPECT_NE(err().find("--kept-patience"), std::string::npos) << err();
 }
 
 // --linear-switch-rule and --no-keep-feasible reach the bounds and the summary: the linear
@@ -224,9 +228,11 @@ TEST_F(SolveCli, TheSwitchRuleAndKeepFeasibleFlagsReachTheBoundsAndTheSummary) {
   EXPECT_EQ(s["settings"]["linear-switch-rule"], "false");
   EXPECT_EQ(s["settings"]["no-keep-feasible"], "false");
   EXPECT_EQ(s["settings"]["hit-wind-up"], "both");
+  EXPECT_EQ(s["settings"]["kept-patience"], "15");
   const double whole = p3Cost(s);
   std::vector<std::string> args = skeleton;
-  args.insert(args.end(), {"--linear-switch-rule", "--no-keep-feasible", "--hit-wind-up", "off"});
+  args.insert(args.end(), {"--linear-switch-rule", "--no-keep-feasible", "--hit-wind-up", "off",
+                          "--kept-patience", "0"});
   o = solve("box-on-tray", "mbts", args);
   ASSERT_TRUE(o.exited);
   ASSERT_EQ(o.exitCode, 0) << err();
@@ -234,6 +240,7 @@ TEST_F(SolveCli, TheSwitchRuleAndKeepFeasibleFlagsReachTheBoundsAndTheSummary) {
   EXPECT_EQ(s["settings"]["linear-switch-rule"], "true");
   EXPECT_EQ(s["settings"]["no-keep-feasible"], "true");
   EXPECT_EQ(s["settings"]["hit-wind-up"], "off");
+  EXPECT_EQ(s["settings"]["kept-patience"], "0");
   const double linear = p3Cost(s);
   ASSERT_GT(whole, 0);
   ASSERT_GT(linear, 0);

@@ -301,6 +301,50 @@ TEST(Solver, KeepsTheBestFeasibleIterateWhenTheSolveEndsOffTheConstraints) {
   EXPECT_NEAR(line.cost, 2.0, 1e-6);
 }
 
+TEST(Solver, KeptPatienceEndsTheSolveAtTheKeptIterate) {
+  // From (0, 1) on the circle, Ipopt's first step leaves it (see the test above) and the
+  // solve goes on to (1, 0). With a patience of one iteration it ends at that first step,
+  // returning the start. (L-BFGS: the Gauss-Newton Hessian, 2 I, misses the circle's
+  // curvature times its multiplier, 4 I at (1, 0), and cycles around the optimum.)
+  const Problem p = nearestToOnUnitCircle(3, 0, TermKind::kEquality);
+  const Eigen::Vector2d x0(0, 1);
+  SolverOptions o;
+  o.hessian = HessianMode::kLimitedMemory;
+  o.keepFeasibleSum = 1e-6;
+  const SolverResult full = solve(p, x0, o);
+  ASSERT_EQ(full.status, SolverStatus::kConverged) << full.fullReport();
+  EXPECT_EQ(full.message.find("kept"), std::string::npos) << full.message;
+  EXPECT_NEAR(full.cost, 4.0, 1e-6);  // (1 - 3)^2 at (1, 0)
+  ASSERT_GT(full.iterations, 2);
+  o.keptPatience = 1;
+  const SolverResult cut = solve(p, x0, o);
+  EXPECT_EQ(cut.status, SolverStatus::kConverged) << cut.fullReport();
+  EXPECT_EQ(cut.message.rfind("feasible iterate kept (iteration 0; none better in 1 iterations", 0),
+            0u)
+      << cut.message;
+  EXPECT_EQ(cut.iterations, 1);
+  EXPECT_LT((cut.x - x0).norm(), 1e-12);
+  EXPECT_NEAR(cut.cost, 10.0, 1e-12);
+  // Without keepFeasibleSum there is no kept iterate, and the patience does nothing.
+  o.keepFeasibleSum = 0;
+  const SolverResult none = solve(p, x0, o);
+  EXPECT_EQ(none.iterations, full.iterations);
+  EXPECT_NEAR(none.cost, full.cost, 1e-12);
+  // A solve that stays feasible and lowers its objective renews its kept iterate at every
+  // iteration: the projection onto x + y = 1 from (5, -4), on the line, ends as without the
+  // patience, at (1, 0).
+  SolverOptions line;
+  line.hessian = HessianMode::kLimitedMemory;
+  line.keepFeasibleSum = 1e-6;
+  const SolverResult plain = solve(projectionOntoLine(), Eigen::Vector2d(5, -4), line);
+  line.keptPatience = 1;
+  const SolverResult patient = solve(projectionOntoLine(), Eigen::Vector2d(5, -4), line);
+  ASSERT_EQ(patient.status, SolverStatus::kConverged) << patient.fullReport();
+  EXPECT_EQ(patient.iterations, plain.iterations);
+  EXPECT_NEAR(patient.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(patient.cost, 2.0, 1e-6);
+}
+
 TEST(Solver, IterationLimitIsReported) {
   Problem p = rosenbrock();
   SolverOptions o;
@@ -343,6 +387,9 @@ TEST(Solver, InvalidOptionsAreRejectedWithReason) {
   SolverOptions order;
   order.mumpsPivotOrder = 1;  // reserved in MUMPS (user-given ordering)
   EXPECT_NE(order.validate().find("mumpsPivotOrder"), std::string::npos);
+  SolverOptions patience;
+  patience.keptPatience = -1;
+  EXPECT_NE(patience.validate().find("keptPatience"), std::string::npos);
 }
 
 TEST(Solver, WarmStartFromSolutionNeedsFewIterations) {

@@ -97,16 +97,16 @@ TEST(PhysicsSlides, PathBoundSlidesWithoutTurning) {
   }
 }
 
-/// A puzzle's scene (problems/DIR/scene.yaml), a skeleton there and its P2 point with the
-/// default options: the start of the P3 solves below.
+/// A puzzle's scene (problems/DIR/scene.yaml), a skeleton there and its P2 point (with the
+/// default options unless given): the start of the P3 solves below.
 struct PuzzleStart {
   geometry::Scene scene;
   Skeleton skeleton;
   BoundResult p2;
-  PuzzleStart(const std::string& dir, Skeleton sk)
+  PuzzleStart(const std::string& dir, Skeleton sk, const PathOptions& p2Options = PathOptions())
       : scene(io::loadScene(std::string(CORVID_SOURCE_DIR) + "/problems/" + dir + "/scene.yaml")),
         skeleton(std::move(sk)),
-        p2(solveBound(scene, skeleton, BoundLevel::kSequence, PathOptions())) {}
+        p2(solveBound(scene, skeleton, BoundLevel::kSequence, p2Options)) {}
   BoundResult path(const PathOptions& o) const {
     return solveBound(scene, skeleton, BoundLevel::kPath, o, &p2);
   }
@@ -127,6 +127,21 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   o.hitWindUpRetry = false;  // the contact point's wind-up alone
   const BoundResult swing = p.path(o);
   EXPECT_TRUE(swing.feasible) << swing.briefReport();
+  // Ipopt leaves its best feasible iterate for a lower cost and does not come back; the
+  // kept iterate's patience (15 iterations by default) ends the solve there, with the point
+  // that the solve without it returns later.
+  int kept = -1;
+  ASSERT_EQ(std::sscanf(swing.message.c_str(), "feasible iterate kept (iteration %d; none better in 15", &kept), 1)
+      << swing.message;
+  EXPECT_EQ(swing.iterations, kept + 15);
+  PathOptions patient = o;
+  patient.solver.keptPatience = 0;
+  const BoundResult whole = p.path(patient);
+  EXPECT_TRUE(whole.feasible) << whole.briefReport();
+  EXPECT_NE(whole.message.find("(iteration " + std::to_string(kept) + "; the solve ended"), std::string::npos)
+      << whole.message;
+  EXPECT_GT(whole.iterations, swing.iterations);
+  EXPECT_DOUBLE_EQ(whole.cost, swing.cost);
   o.hitWindUp = false;
   const BoundResult line = p.path(o);
   EXPECT_FALSE(line.feasible) << line.briefReport();
@@ -139,8 +154,12 @@ TEST(PhysicsSlides, AFailedP3WithAHeldStrikerTriesTheOtherWindUp) {
   // push-to-pad's hitSlide of the box with the whole stick: from this P2 point the contact
   // point's wind-up fails (the touch row ends centimetres off) and the origin's succeeds.
   // hitWindUpRetry solves P3 with the second after the first fails.
-  const PuzzleStart p("puzzles/push-to-pad", {{grasp("gripperR", "stick"),
-                                                hitSlide("stick", "box", "table"), land("box", "pad")}});
+  PathOptions p2Options;
+  p2Options.solver.keptPatience = 0;  // the P2 point where the contact point's P3 fails at the hit
+  const PuzzleStart p("puzzles/push-to-pad",
+                      {{grasp("gripperR", "stick"), hitSlide("stick", "box", "table"),
+                        land("box", "pad")}},
+                      p2Options);
   ASSERT_TRUE(p.p2.feasible) << p.p2.briefReport();
   PathOptions o;
   o.hitWindUpRetry = false;
