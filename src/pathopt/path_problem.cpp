@@ -960,17 +960,15 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
   return x;
 }
 
-namespace {
+namespace internal {
 
-/// Damped least-squares steps of the robot joints `robotQ` of q until frame f of `state`
-/// reaches `target` (position and rotation, the rotation error in radians weighted by
-/// rotationWeight against metres), within the joint limits [lo, hi].
 void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
                const std::vector<int>& robotQ, const Eigen::VectorXd& lo,
-               const Eigen::VectorXd& hi, Eigen::VectorXd& q, double rotationWeight = 1.0) {
+               const Eigen::VectorXd& hi, Eigen::VectorXd& q, double rotationWeight,
+               int maxSteps) {
   const int m = static_cast<int>(robotQ.size());
   Eigen::MatrixXd Jp, Jw;
-  for (int it = 0; it < 50; ++it) {
+  for (int it = 0; it < maxSteps; ++it) {
     state.setQ(q);
     const geometry::Pose& P = state.pose(f);
     Eigen::Matrix<double, 6, 1> e;
@@ -986,13 +984,21 @@ void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
       J.block<3, 1>(3, k) = rotationWeight * Jw.col(robotQ[k]);
     }
     const Eigen::MatrixXd A = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
-    const Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    const double big = dq.cwiseAbs().maxCoeff();
+    if (big > kReachMaxStep) dq *= kReachMaxStep / big;
     for (int k = 0; k < m; ++k) {
       const int i = robotQ[k];
       q[i] = std::clamp(q[i] + dq[k], lo[i], hi[i]);
     }
   }
 }
+
+}  // namespace internal
+
+namespace {
+
+using internal::reachPose;
 
 /// The robot joints of consecutive slices solved one after the other (reachPose per slice):
 /// each slice starts from the previous slice's solution moved by the interpolated start's

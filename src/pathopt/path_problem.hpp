@@ -12,7 +12,9 @@
 
 #include <Eigen/Core>
 
+#include "geometry/pose.hpp"
 #include "geometry/scene.hpp"
+#include "geometry/scene_state.hpp"
 #include "optim/problem.hpp"
 #include "pathopt/bound.hpp"
 #include "pathopt/path_options.hpp"
@@ -122,5 +124,24 @@ class PathProblem {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+namespace internal {
+
+/// Largest change of one joint in one step of reachPose, radians.
+constexpr double kReachMaxStep = 0.1;
+
+/// Damped least-squares steps (at most maxSteps) of the robot joints `robotQ` of q until frame f
+/// of `state` reaches `target` (position, and rotation in radians weighted by rotationWeight
+/// against metres), within the joint limits [lo, hi]: how the initial guesses of P3 move the
+/// robot onto a wind-up, a follow-through or a push. Each step is scaled so that no joint
+/// moves more than kReachMaxStep: near a singular configuration the full step of a 7-joint
+/// arm is long and lands on another branch of the inverse kinematics, far from the slice
+/// before (docs/pathopt.md, "Session 15").
+void reachPose(geometry::SceneState& state, int f, const geometry::Pose& target,
+               const std::vector<int>& robotQ, const Eigen::VectorXd& lo,
+               const Eigen::VectorXd& hi, Eigen::VectorXd& q, double rotationWeight = 1.0,
+               int maxSteps = 50);
+
+}  // namespace internal
 
 }  // namespace corvid::pathopt

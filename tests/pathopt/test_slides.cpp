@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "geometry/scene_state.hpp"
 #include "io/scene_loader.hpp"
 #include "optim/problem.hpp"
 #include "pathopt/bound.hpp"
@@ -127,9 +128,11 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   o.hitWindUpRetry = false;  // the contact point's wind-up alone
   const BoundResult swing = p.path(o);
   EXPECT_TRUE(swing.feasible) << swing.briefReport();
-  // Ipopt leaves its best feasible iterate for a lower cost and does not come back; the
-  // kept iterate's patience (15 iterations by default) ends the solve there, with the point
-  // that the solve without it returns later.
+  // Ipopt passes a feasible iterate and leaves it for a lower cost; the kept iterate's
+  // patience (15 iterations by default) ends the solve 15 iterations later with it. The
+  // solve without it runs on through the same iterates, so it keeps that point or a
+  // cheaper one (here it comes back to a cheaper feasible point 135 iterations later: the
+  // patience trades the cost of this path for its time; docs/pathopt.md, "Session 15").
   int kept = -1;
   ASSERT_EQ(std::sscanf(swing.message.c_str(), "feasible iterate kept (iteration %d; none better in 15", &kept), 1)
       << swing.message;
@@ -138,16 +141,43 @@ TEST(PhysicsSlides, HeldHookSwingsIntoTheHitAtP3) {
   patient.solver.keptPatience = 0;
   const BoundResult whole = p.path(patient);
   EXPECT_TRUE(whole.feasible) << whole.briefReport();
-  EXPECT_NE(whole.message.find("(iteration " + std::to_string(kept) + "; the solve ended"), std::string::npos)
-      << whole.message;
   EXPECT_GT(whole.iterations, swing.iterations);
-  EXPECT_DOUBLE_EQ(whole.cost, swing.cost);
+  EXPECT_LE(whole.cost, swing.cost);
   o.hitWindUp = false;
   const BoundResult line = p.path(o);
   EXPECT_FALSE(line.feasible) << line.briefReport();
   ASSERT_FALSE(line.worstTerms.empty());
   EXPECT_EQ(line.worstTerms.front().first.rfind("restitution:stickTip,redBall@", 0), 0u)
       << line.briefReport();
+}
+
+TEST(PhysicsSlides, ReachPoseMovesNoJointMoreThanItsStepLimitPerStep) {
+  // P3's initial guesses move the arm onto a wind-up, a follow-through or a push slice by
+  // slice with internal::reachPose. A full damped least-squares step towards a target 15 cm
+  // away turns joints by more than kReachMaxStep; reachPose cuts every step to it, and
+  // still reaches the target within its 50 steps.
+  const geometry::Scene scene = io::loadScene(std::string(CORVID_SOURCE_DIR) +
+                                              "/tests/pathopt/scenes/two_arm_grasp_place.yaml");
+  const int f = scene.find("gripperR");
+  const std::vector<int> arm = scene.dofsOf(f);
+  ASSERT_GE(arm.size(), 6u);
+  const Eigen::VectorXd lo = scene.qLower(), hi = scene.qUpper();
+  geometry::SceneState st(scene);
+  const Eigen::VectorXd q0 = scene.q0();
+  st.setQ(q0);
+  geometry::Pose target = st.pose(f);
+  target.pos += Eigen::Vector3d(0.1, -0.1, 0.05);
+  const double before = (st.pose(f).pos - target.pos).norm();
+  Eigen::VectorXd q1 = q0;
+  internal::reachPose(st, f, target, arm, lo, hi, q1, 1.0, 1);
+  EXPECT_NEAR((q1 - q0).cwiseAbs().maxCoeff(), internal::kReachMaxStep, 1e-12);
+  st.setQ(q1);
+  EXPECT_LT((st.pose(f).pos - target.pos).norm(), before);
+  Eigen::VectorXd q = q0;
+  internal::reachPose(st, f, target, arm, lo, hi, q);
+  st.setQ(q);
+  EXPECT_LT((st.pose(f).pos - target.pos).norm(), 1e-6);
+  EXPECT_LT(st.pose(f).rot.angularDistance(target.rot), 1e-6);
 }
 
 TEST(PhysicsSlides, AFailedP3WithAHeldStrikerTriesTheOtherWindUp) {
@@ -176,3 +206,4 @@ TEST(PhysicsSlides, AFailedP3WithAHeldStrikerTriesTheOtherWindUp) {
 
 }  // namespace
 }  // namespace corvid::pathopt
+
