@@ -67,6 +67,7 @@
                        (forall (?b) (not (partOf ?y ?b)))
                        (not (partOf ?x ?y)) (not (partOf ?y ?x)))
     :effect (and (animate ?y) (forall (?s) (not (on ?y ?s)))
+                 (forall (?p) (when (partOf ?p ?y) (animate ?p)))
                  (touch ?x ?y) (impulse ?x ?y) (dynFree ?y)))
 
   ; Moving object ?x strikes ?y resting on ?z; ?y slides on ?z and stays above it.
@@ -76,7 +77,7 @@
                        (not (held ?y)) (forall (?b) (not (partOf ?y ?b)))
                        (not (= ?x ?y)) (not (= ?x ?z))
                        (not (partOf ?x ?y)) (not (partOf ?y ?x)))
-    :effect (and (animate ?y)
+    :effect (and (animate ?y) (forall (?p) (when (partOf ?p ?y) (animate ?p)))
                  (touch ?x ?y) (impulse ?x ?y) (above-during ?y ?z) (dynOn ?z ?y)))
 
   ; Flying object ?x strikes ?y on ?z: ?y slides on ?z and ?x comes to rest on ?z.
@@ -85,7 +86,7 @@
     :precondition (and (animate ?x) (not (held ?x)) (object ?x) (object ?y) (table ?z)
                        (on ?y ?z) (not (held ?y)) (forall (?b) (not (partOf ?y ?b)))
                        (not (= ?x ?y)) (not (= ?x ?z)) (not (partOf ?x ?y)) (not (partOf ?y ?x)))
-    :effect (and (animate ?y) (on ?x ?z)
+    :effect (and (animate ?y) (on ?x ?z) (forall (?p) (when (partOf ?p ?y) (animate ?p)))
                  (touch ?x ?y) (impulse ?x ?y) (above-during ?y ?z) (dynOn ?z ?y)
                  (above ?x ?z) (staOn ?z ?x)))
 

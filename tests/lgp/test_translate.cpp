@@ -141,6 +141,24 @@ TEST(Translate, SymbolicStateHasNoGeometricLiterals) {
   EXPECT_FALSE(applicable(t.symbolic, s0, findOp(t, "(hitslide sticktip redball table)")));
 }
 
+// A struck hook's tip moves with it, so it may strike in turn (RSS'18 p6's hook for a hook:
+// the short hook strikes the long one, whose tip then strikes the ball); a resting hook's
+// tip may not.
+TEST(Translate, AStruckObjectsPartsMayStrikeInTurn) {
+  LgpTask t = load(6);
+  SymbolicState s = initialState(t.symbolic);
+  const int tipHitsBall = findOp(t, "(hitslide sticktip redball table)");
+  ASSERT_GE(tipHitsBall, 0);
+  for (const char* step : {"(grasp gripperr stick2)", "(hitslide sticktip2 stick table)"}) {
+    EXPECT_FALSE(applicable(t.symbolic, s, tipHitsBall)) << "before " << step;
+    const int op = findOp(t, step);
+    ASSERT_GE(op, 0) << step;
+    ASSERT_TRUE(applicable(t.symbolic, s, op)) << step;
+    s = successor(t.symbolic, s, op);
+  }
+  EXPECT_TRUE(applicable(t.symbolic, s, tipHitsBall));
+}
+
 TEST(Translate, AllSixPuzzlesGround) {
   for (int i = 1; i <= 6; ++i) {
     LgpTask t = load(i);
