@@ -3,7 +3,7 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(corvid_geometry
   pose.cpp shape.cpp joint.cpp frame.cpp scene.cpp scene_state.cpp kinematic_switch.cpp
-  kinematics_hessian.cpp)
+  kinematics_hessian.cpp inertia.cpp)
 target_include_directories(corvid_geometry PUBLIC ${CORVID_SOURCE_DIR}/src)
 target_link_libraries(corvid_geometry PUBLIC Eigen3::Eigen)
 

@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include "geometry/inertia.hpp"
+
 namespace corvid::lgp {
 
 namespace {
@@ -73,6 +75,16 @@ Vector3d projectWorld(const Core& c, const Pose& pose, const Vector3d& p) {
   Quaterniond q = rot(pose);
   Vector3d t = pos(pose);
   return t + q * projectLocal(c, q.conjugate() * (p - t));
+}
+
+geometry::ShapeType shapeTypeOf(const std::string& name) {
+  using geometry::ShapeType;
+  if (name == "sphere") return ShapeType::kSphere;
+  if (name == "capsule") return ShapeType::kCapsule;
+  if (name == "cylinder") return ShapeType::kCylinder;
+  if (name == "mesh") return ShapeType::kConvexMesh;
+  if (name == "ssBox" || name == "box") return ShapeType::kSsBox;
+  return ShapeType::kNone;
 }
 
 bool isSwitch(pathopt::Predicate p) {
@@ -145,6 +157,68 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     return &it->second->poses[s];
   };
 
+  // Rigid bodies. A frame's body is the frame and the frames held stable on it at slices
+  // k - 1 and k (a hook's tip); a striking part belongs to the body it is stable on, up to
+  // the first frame that is not stable on another movable frame.
+  auto partsOf = [&](const TrajectoryFrame& f, int k) {
+    std::vector<const TrajectoryFrame*> parts{&f};
+    for (const auto& g : t.frames)
+      if (&g != &f && !g.modes.empty() && k >= 1 && g.modes[k] == "stable:" + f.name &&
+          g.modes[k - 1] == g.modes[k])
+        parts.push_back(&g);
+    return parts;
+  };
+  auto rootOf = [&](const TrajectoryFrame* f, int k) {
+    for (int depth = 0; depth < 16 && !f->modes.empty(); ++depth) {
+      auto it = byName.find(modeParent(f->modes[k], "stable:"));
+      if (it == byName.end() || it->second->modes.empty()) break;
+      f = it->second;
+    }
+    return f;
+  };
+  using Parts = std::vector<const TrajectoryFrame*>;
+  auto massOf = [](const Parts& parts) {
+    double m = 0;
+    for (const auto* g : parts) m += g->mass;
+    return m;
+  };
+  // Centre of mass at slice k (each frame's mass at its origin; the first frame's origin
+  // for a massless body).
+  auto centreOf = [&](const Parts& parts, int k) {
+    const double m = massOf(parts);
+    if (!(m > 0)) return pos(parts.front()->poses[k]);
+    Vector3d c = Vector3d::Zero();
+    for (const auto* g : parts) c += g->mass * pos(g->poses[k]);
+    return Vector3d(c / m);
+  };
+  auto dvOf = [&](const Parts& parts, int k) {
+    return Vector3d(((centreOf(parts, k) - centreOf(parts, k - 1)) -
+                     (centreOf(parts, k - 1) - centreOf(parts, k - 2))) / dt);
+  };
+  // Moment of inertia about the axis z through the centre of mass at slice k.
+  auto inertiaOf = [&](const Parts& parts, int k, const Vector3d& z) {
+    std::vector<geometry::MassPart> mp;
+    for (const auto* g : parts) {
+      if (!(g->mass > 0)) continue;
+      Vector3d size = Vector3d::Zero();
+      for (int i = 0; i < 3 && i < static_cast<int>(g->size.size()); ++i) size[i] = g->size[i];
+      if (g->shape == "sphere" && g->size.size() < 3) size.setConstant(2 * g->radius);
+      mp.push_back({g->mass, pos(g->poses[k]), rot(g->poses[k]).toRotationMatrix(),
+                    geometry::shapeInertia(shapeTypeOf(g->shape), size, g->mass)});
+    }
+    return mp.empty() ? 0.0 : z.dot(geometry::combineParts(mp).inertia * z);
+  };
+  // Spin about z over slices k-1..k (rad/s): 2 z . vec(R_k R_{k-1}^-1) / dt.
+  auto spinOf = [&](const TrajectoryFrame& f, int k, const Vector3d& z) {
+    Quaterniond q = rot(f.poses[k]) * rot(f.poses[k - 1]).conjugate();
+    if (q.w() < 0) q.coeffs() *= -1;
+    return 2 * z.dot(q.vec()) / dt;
+  };
+  auto supportNormal = [&](const std::string& support, int k) -> Vector3d {
+    const Pose* ps = poseOf(support, k);
+    return ps ? Vector3d(rot(*ps) * Vector3d::UnitZ()) : Vector3d::UnitZ();
+  };
+
   // Slices at which a frame switches or exchanges an impulse: the laws of motion do not
   // hold across them.
   std::map<std::string, std::set<int>> eventSlices;
@@ -165,6 +239,10 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
         for (int d : {-1, 0}) {
           eventSlices[e.frames[0]].insert(s.slice + d);
           eventSlices[e.frames[1]].insert(s.slice + d);
+          // The body a striking part belongs to (a sliding hook whose tip strikes).
+          auto ia = byName.find(e.frames[0]);
+          if (ia != byName.end() && s.slice >= 1 && s.slice < t.slices)
+            eventSlices[rootOf(ia->second, s.slice - 1)->name].insert(s.slice + d);
         }
       }
       if ((e.predicate == pathopt::Predicate::kTouch || e.predicate == pathopt::Predicate::kImpulse ||
@@ -187,6 +265,10 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   CheckResult rigidR{"stable rotation", "rad", 0, tol.rigidAngle, 0, ""};
   CheckResult planar{"planar slide/push", "m", 0, tol.planar, 0, ""};
   CheckResult slideAcc{"slide velocity", "m/s^2", 0, tol.acceleration, 0, ""};
+  // The spin's change at the body's radius of gyration: a tangential acceleration.
+  CheckResult slideSpin{"slide spin", "m/s^2", 0, tol.acceleration, 0, ""};
+  CheckResult moment{"impulse moment", "m", 0, tol.impulseMoment, 0, ""};
+  CheckResult strikerSpin{"striker spin", "m/s", 0, tol.strikerSpin, 0, ""};
   CheckResult line{"push line", "m", 0, tol.line, 0, ""};
   CheckResult momentum{"impulse momentum", "kg m/s", 0, tol.momentum, 0, ""};
   CheckResult penetration{"interpenetration", "m", 0, tol.penetration, 0, ""};
@@ -250,9 +332,20 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
           Vector3d r1 = rot(*p1).conjugate() * (pos(f.poses[s]) - pos(*p1));
           update(planar, std::abs(r1.z() - r0.z()), at(f.name, s));
           if (!pushing && nextSame && quiet(f.name, s)) {
+            // Frictionless sliding: the centre of mass keeps its velocity in the plane and
+            // the body its spin about the support's normal.
+            const Parts parts = partsOf(f, s);
             const Pose* p2 = poseOf(support, s + 1);
-            Vector3d r2 = rot(*p2).conjugate() * (pos(f.poses[s + 1]) - pos(*p2));
-            update(slideAcc, ((r2 - 2 * r1 + r0) / (dt * dt)).norm(), at(f.name, s));
+            auto rel = [&](const Pose& ps, int k) {
+              return Vector3d(rot(ps).conjugate() * (centreOf(parts, k) - pos(ps)));
+            };
+            const Vector3d c0 = rel(*p0, s - 1), c1 = rel(*p1, s), c2 = rel(*p2, s + 1);
+            update(slideAcc, ((c2 - 2 * c1 + c0) / (dt * dt)).norm(), at(f.name, s));
+            const Vector3d z = supportNormal(support, s);
+            const double m = massOf(parts), I = inertiaOf(parts, s, z);
+            const double gyration = m > 0 && I > 0 ? std::sqrt(I / m) : 0.0;
+            update(slideSpin, gyration * std::abs(spinOf(f, s + 1, z) - spinOf(f, s, z)) / dt,
+                   at(f.name, s));
           }
         }
       }
@@ -299,48 +392,124 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
       }
     }
 
-  for (const auto& im : impulses) {
+  // The exchange at each impulse: n the normal from the struck object B to the striking
+  // frame a (closest core points), A the striker's body (a part's body), lambda the impulse
+  // from B's change of momentum (in its slide plane when it slides).
+  struct Exchange {
+    bool ok = false, dynamicA = false;
+    Parts partsA, partsB;
+    Vector3d n = Vector3d::Zero(), dvA = Vector3d::Zero(), dvB = Vector3d::Zero();
+    double lambda = 0;
+    // Spin about a support's normal z: the change of each spinning body and its moment arm
+    // about the line of action the spin changes imply (0 for a body that does not spin).
+    Vector3d z = Vector3d::UnitZ();
+    double spinA = 0, spinB = 0, armA = 0, armB = 0;
+  };
+  std::vector<Exchange> exchangesAt(impulses.size());
+  const double kTranslational = 1e-3;  // rad/s: a spin change below this is none
+  for (std::size_t i = 0; i < impulses.size(); ++i) {
+    const auto& im = impulses[i];
     auto ia = byName.find(im.a), ib = byName.find(im.b);
-    int s = im.slice;
+    const int s = im.slice;
     if (ia == byName.end() || ib == byName.end() || s < 2 || s >= t.slices) continue;
-    auto dv = [&](const TrajectoryFrame& f) -> Vector3d {
-      return ((pos(f.poses[s]) - pos(f.poses[s - 1])) - (pos(f.poses[s - 1]) - pos(f.poses[s - 2]))) / dt;
+    Exchange& x = exchangesAt[i];
+    const TrajectoryFrame& a = *ia->second;
+    const TrajectoryFrame& B = *ib->second;
+    const TrajectoryFrame& A = *rootOf(&a, s - 1);
+    x.dynamicA = !A.modes.empty() && (A.modes[s - 1] == "free" || !modeParent(A.modes[s - 1], "slide:").empty());
+    x.partsA = partsOf(A, s);
+    x.partsB = partsOf(B, s);
+    x.dvA = dvOf(x.partsA, s);
+    x.dvB = dvOf(x.partsB, s);
+    Vector3d xa, yb;
+    if (!closestCorePoints(a, a.poses[s], B, B.poses[s], xa, yb) || (xa - yb).norm() < 1e-6) continue;
+    x.ok = true;
+    x.n = (xa - yb).normalized();
+    const std::string supportB = B.modes.empty() ? "" : modeParent(B.modes[s], "slide:");
+    const std::string supportA = x.dynamicA ? modeParent(A.modes[s - 1], "slide:") : "";
+    Vector3d pn = x.n;
+    if (!supportB.empty()) {
+      x.z = supportNormal(supportB, s);
+      pn -= x.z * x.z.dot(pn);
+    } else if (!supportA.empty()) {
+      x.z = supportNormal(supportA, s);
+    }
+    const double mB = massOf(x.partsB);
+    if (pn.squaredNorm() > 1e-12) x.lambda = -mB * x.dvB.dot(pn) / pn.squaredNorm();
+    if (supportB.empty() && supportA.empty()) continue;
+    // The line of action c + sigma n through c = o_B + u tan, tan = z x n / |z x n|: B's
+    // moment arm about its centre o_B is -u |z x n|, A's ((o_B - o_A) x n) . z - u |z x n|.
+    const Vector3d w = x.z.cross(x.n);
+    const double wn = w.norm();
+    if (wn < 1e-9) continue;
+    const Vector3d oB = centreOf(x.partsB, s), oA = centreOf(x.partsA, s);
+    const double offsetA = (oB - oA).cross(x.n).dot(x.z);
+    const double IB = supportB.empty() ? 0.0 : inertiaOf(x.partsB, s, x.z);
+    const double IA = supportA.empty() ? 0.0 : inertiaOf(x.partsA, s - 1, x.z);
+    if (IB > 0) x.spinB = spinOf(B, s, x.z) - spinOf(B, s - 1, x.z);
+    if (IA > 0) x.spinA = spinOf(A, s, x.z) - spinOf(A, s - 1, x.z);
+    const std::string where = im.a + "->" + im.b + " at slice " + std::to_string(s);
+    // A translational slide (no spin change: corvid's default model, which ignores the
+    // moment of an off-centre impulse) is not checked; a spin must come from a moment.
+    if (std::abs(x.spinA) < kTranslational && std::abs(x.spinB) < kTranslational) continue;
+    if (std::abs(x.lambda) < 1e-6) {
+      // No impulse, no moment: neither body may change its spin.
+      const double gB = IB > 0 ? std::sqrt(IB / mB) : 0.0;
+      update(strikerSpin, gB * std::abs(x.spinB), where);
+      continue;
+    }
+    // Euler: I dw = (c - o) x F . z with F = -lambda n on B, +lambda n on A.
+    double u = 0;
+    if (IB > 0) {
+      x.armB = -IB * x.spinB / x.lambda;
+      u = -x.armB / wn;
+      x.armA = offsetA - u * wn;
+      if (IA > 0) {
+        const double gA = std::sqrt(IA / massOf(x.partsA));
+        update(strikerSpin, gA * std::abs(x.spinA - x.lambda * x.armA / IA), where);
+      }
+    } else {
+      x.armA = IA * x.spinA / x.lambda;
+      u = (offsetA - x.armA) / wn;
+      x.armB = -u * wn;
+    }
+    // That line must cross the contact: some point of it within both bodies.
+    const Vector3d c = oB + u * w / wn;
+    TrajectoryFrame point;
+    point.shape = "sphere";
+    auto depth = [&](double sigma) {
+      const Vector3d p = c + sigma * x.n;
+      const Pose pp{p.x(), p.y(), p.z(), 1, 0, 0, 0};
+      return std::max(frameSignedDistance(point, pp, a, a.poses[s]),
+                      frameSignedDistance(point, pp, B, B.poses[s]));
     };
+    double lo = -1, hi = 1;  // max of two convex functions: ternary search
+    for (int k = 0; k < 80; ++k) {
+      const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+      if (depth(m1) < depth(m2)) hi = m2; else lo = m1;
+    }
+    update(moment, std::max(0.0, depth(0.5 * (lo + hi))), where);
+  }
+
+  for (std::size_t i = 0; i < impulses.size(); ++i) {
+    const auto& im = impulses[i];
+    const Exchange& x = exchangesAt[i];
+    const int s = im.slice;
     // A striker held or resting before the hit is moved kinematically (the robot absorbs
     // the reaction): only a flying or sliding one exchanges momentum (seed eq. 3).
-    const auto& modesA = ia->second->modes;
-    if (modesA.empty() || (modesA[s - 1] != "free" && modeParent(modesA[s - 1], "slide:").empty()))
-      continue;
-    // Masses of rigid bodies: a frame plus the parts fixed to it (stable on it throughout).
-    auto bodyMass = [&](const TrajectoryFrame& f) {
-      double m = f.mass;
-      for (const auto& g : t.frames)
-        if (!g.modes.empty() && g.modes[s - 1] == "stable:" + f.name && g.modes[s] == g.modes[s - 1])
-          m += g.mass;
-      return m;
-    };
-    Vector3d balance = bodyMass(*ia->second) * dv(*ia->second) + bodyMass(*ib->second) * dv(*ib->second);
+    if (x.partsA.empty() || !x.dynamicA) continue;
+    const double mA = massOf(x.partsA), mB = massOf(x.partsB);
+    Vector3d balance = mA * x.dvA + mB * x.dvB;
     // When the struck object slides after the hit, momentum is balanced in the plane only.
-    const auto& modesB = ib->second->modes;
-    std::string support = modesB.empty() ? "" : modeParent(modesB[s], "slide:");
+    const TrajectoryFrame& B = *x.partsB.front();
+    const std::string support = B.modes.empty() ? "" : modeParent(B.modes[s], "slide:");
     if (!support.empty()) {
-      if (const Pose* ps = poseOf(support, s)) {
-        const Vector3d z = rot(*ps) * Vector3d::UnitZ();
-        balance -= z * z.dot(balance);
-        // A flying striker has no support: across the plane its change is its share of the
-        // impulse, lambda n . z, with lambda from the struck object's change in the plane.
-        Vector3d xa, yb;
-        if (modesA[s - 1] == "free" &&
-            closestCorePoints(*ia->second, ia->second->poses[s], *ib->second, ib->second->poses[s], xa, yb) &&
-            (xa - yb).norm() > 1e-6) {
-          const Vector3d n = (xa - yb).normalized();
-          const Vector3d pn = n - z * z.dot(n);
-          if (pn.squaredNorm() > 1e-12) {
-            const double lambda = -bodyMass(*ib->second) * dv(*ib->second).dot(pn) / pn.squaredNorm();
-            balance += z * (z.dot(bodyMass(*ia->second) * dv(*ia->second)) - lambda * n.dot(z));
-          }
-        }
-      }
+      const Vector3d z = supportNormal(support, s);
+      balance -= z * z.dot(balance);
+      // A flying striker has no support: across the plane its change is its share of the
+      // impulse, lambda n . z, with lambda from the struck object's change in the plane.
+      const TrajectoryFrame& A = *x.partsA.front();
+      if (x.ok && A.modes[s - 1] == "free") balance += z * (z.dot(mA * x.dvA) - x.lambda * x.n.dot(z));
     }
     update(momentum, balance.norm(), im.a + "->" + im.b + " at slice " + std::to_string(s));
   }
@@ -350,36 +519,33 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
   // point of A's body at B's origin there, carried rigidly back one and two slices. The
   // normal relative velocity the exchange adds (for a striker the robot moves, B's change
   // only) is at most twice the closing speed before it.
-  for (const auto& im : impulses) {
-    auto ia = byName.find(im.a), ib = byName.find(im.b);
+  for (std::size_t i = 0; i < impulses.size(); ++i) {
+    const auto& im = impulses[i];
+    const Exchange& x = exchangesAt[i];
+    if (!x.ok) continue;
     const int s = im.slice;
-    if (ia == byName.end() || ib == byName.end() || s < 2 || s >= t.slices) continue;
-    const TrajectoryFrame& A = *ia->second;
-    const TrajectoryFrame& B = *ib->second;
-    Vector3d xa, yb;
-    if (!closestCorePoints(A, A.poses[s], B, B.poses[s], xa, yb) || (xa - yb).norm() < 1e-6) continue;
-    const Vector3d n = (xa - yb).normalized();
+    const TrajectoryFrame& A = *byName.at(im.a);
+    const TrajectoryFrame& B = *x.partsB.front();
+    const Vector3d& n = x.n;
     const Vector3d l = rot(A.poses[s]).conjugate() * (pos(B.poses[s]) - pos(A.poses[s]));
     auto carried = [&](int k) { return Vector3d(pos(A.poses[k]) + rot(A.poses[k]) * l); };
     const Vector3d before = ((carried(s - 1) - carried(s - 2)) - (pos(B.poses[s - 1]) - pos(B.poses[s - 2]))) / dt;
     const double closing = -before.dot(n);
-    auto dv = [&](const TrajectoryFrame& f) -> Vector3d {
-      return ((pos(f.poses[s]) - pos(f.poses[s - 1])) - (pos(f.poses[s - 1]) - pos(f.poses[s - 2]))) / dt;
-    };
-    const bool dynamicA = !A.modes.empty() && (A.modes[s - 1] == "free" || !modeParent(A.modes[s - 1], "slide:").empty());
-    const Vector3d change = (dynamicA ? dv(A) : Vector3d::Zero()) - dv(B);
+    // The change of the contact points' normal velocity: the centres' and, for a spinning
+    // body, dw times its moment arm.
+    const double change = (x.dynamicA ? x.dvA.dot(n) + x.spinA * x.armA : 0.0) -
+                          (x.dvB.dot(n) + x.spinB * x.armB);
     const std::string where = im.a + "->" + im.b + " at slice " + std::to_string(s);
-    update(restitution, std::max(0.0, change.dot(n) - 2 * closing), where);
+    update(restitution, std::max(0.0, change - 2 * closing), where);
     // The struck object's velocity change lies along -n (projected onto the plane it slides
     // on): the impulse pushes it away from the striker.
     Vector3d along = -n;
     const std::string support = B.modes.empty() ? "" : modeParent(B.modes[s], "slide:");
-    if (!support.empty())
-      if (const Pose* ps = poseOf(support, s)) {
-        const Vector3d z = rot(*ps) * Vector3d::UnitZ();
-        along -= z * z.dot(along);
-      }
-    const Vector3d dvB = dv(B);
+    if (!support.empty()) {
+      const Vector3d z = supportNormal(support, s);
+      along -= z * z.dot(along);
+    }
+    const Vector3d& dvB = x.dvB;
     if (along.norm() > 1e-9 && dvB.norm() > 1e-9)
       update(direction, (dvB - dvB.norm() * along.normalized()).norm(), where);
     else
@@ -414,9 +580,10 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
     }
   }
 
-  std::vector<CheckResult> out{flight,    rigidP,      rigidR,      planar,    slideAcc,
-                               line,      pushNormal,  momentum,    restitution, direction,
-                               switchV,   switchW,     penetration};
+  std::vector<CheckResult> out{flight,     rigidP,      rigidR,    planar,      slideAcc,
+                               slideSpin,  line,        pushNormal, momentum,   moment,
+                               strikerSpin, restitution, direction, switchV,    switchW,
+                               penetration};
 
   const int last = t.slices - 1;
   for (const auto& gl : t.goal) {

@@ -35,6 +35,14 @@ struct VerifyTolerances {
   double switchVelocity = 5e-2;
   double switchAngularVelocity = 1e-1;
   double goal = 1e-2;          ///< m, contact gap / support margin of an `on` goal
+  /// m, distance from the contact of the line of action that an exchange's spin changes
+  /// imply (the impulse's moment about the centre of mass of a body spinning on a support);
+  /// exchanges whose bodies do not change their spin (translational slides, which ignore the
+  /// moment) are not checked
+  double impulseMoment = 5e-3;
+  /// m/s, disagreement of a second spinning body's spin change with that line (at its
+  /// radius of gyration)
+  double strikerSpin = 5e-2;
 };
 
 struct CheckResult {

@@ -298,6 +298,75 @@ TEST(Verify, AFlyingStrikerOfASlidingObjectReboundsOnlyByItsShareOfTheImpulse) {
   EXPECT_NEAR(find(checks, "impulse momentum").worst, 0.5, 1e-6);
 }
 
+/// A held ball (radius 3 cm) strikes a bar (0.4 x 0.04, 0.5 kg) resting on the table, 0.1 m
+/// off the bar's centre, with an impulse of 0.05 kg m/s at slice 3 (the exchange is the
+/// velocity change into slice 3, over which the bar already turns): the bar then slides at
+/// 0.1 m/s along the contact's normal and spins at `spin` rad/s about the table's normal;
+/// the ball draws back. Euler's equation about the bar's centre gives 0.05 * 0.1 / I.
+Trajectory offCentreHit(double spin) {
+  Trajectory t;
+  t.dt = 0.1;
+  t.slices = 8;
+  t.gravity = {0, 0, -9.81};
+  TrajectoryFrame table{"table", "ssBox", {2, 2, 0.04, 0.01}, 0.01, 0, {}, "fixed", {}, {}};
+  TrajectoryFrame bar{"bar", "ssBox", {0.4, 0.04, 0.04, 0.01}, 0.01, 0.5, {}, "object", {}, {}};
+  TrajectoryFrame ball{"ball", "sphere", {0.06}, 0.03, 0.25, {}, "object", {}, {}};
+  auto turn = [](double a) { return Eigen::Rotation2Dd(a).toRotationMatrix(); };
+  const Eigen::Vector2d d = turn(spin * t.dt) * Eigen::Vector2d::UnitY();  // the impulse's direction
+  const Eigen::Vector2d hit = 0.1 * t.dt * d + turn(spin * t.dt) * Eigen::Vector2d(0.1, -0.05);
+  for (int s = 0; s < t.slices; ++s) {
+    const double k = std::max(0, s - 2) * t.dt;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(spin * k, Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector2d o = 0.1 * k * d;
+    table.poses.push_back({0, 0, 0.96, 1, 0, 0, 0});
+    bar.poses.push_back({o.x(), o.y(), 1, q.w(), q.x(), q.y(), q.z()});
+    bar.modes.push_back(s < 3 ? "stable:table" : "slide:table");
+    const Eigen::Vector2d b = hit - 0.05 * std::abs(s - 3) * d;
+    ball.poses.push_back({b.x(), b.y(), 1, 1, 0, 0, 0});
+    ball.modes.push_back("stable:gripperR");
+  }
+  t.frames = {table, bar, ball};
+  t.skeleton.push_back({"hitSlide", {"ball", "bar", "table"}, 3,
+                        {ModeEffect{Predicate::kTouch, {"ball", "bar"}, false},
+                         ModeEffect{Predicate::kImpulse, {"ball", "bar"}, false},
+                         ModeEffect{Predicate::kDynOn, {"table", "bar"}, true}}});
+  return t;
+}
+
+TEST(Verify, AStruckBodySpinsByTheMomentOfTheImpulseAndKeepsItsSpin) {
+  const double I = 0.5 * (0.4 * 0.4 + 0.04 * 0.04) / 12;
+  const double spin = 0.05 * 0.1 / I;
+  auto checks = verifyTrajectory(offCentreHit(spin), VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse moment").count, 1);
+  EXPECT_LT(find(checks, "impulse moment").worst, 1e-6);
+  EXPECT_LT(find(checks, "slide spin").worst, 1e-9);
+  EXPECT_LT(find(checks, "slide velocity").worst, 1e-9);
+  EXPECT_LT(find(checks, "impulse restitution").worst, 1e-9);
+  // Spinning the other way needs the impulse's line 0.1 m on the other side of the centre,
+  // 0.2 m from the ball that struck: no contact there.
+  checks = verifyTrajectory(offCentreHit(-spin), VerifyTolerances{});
+  EXPECT_GT(find(checks, "impulse moment").worst, 0.15);
+  EXPECT_FALSE(find(checks, "impulse moment").ok());
+  // A translational slide (corvid's default model, which ignores the moment) is not
+  // checked; neither is a spin change below 1e-3 rad/s.
+  checks = verifyTrajectory(offCentreHit(0.0), VerifyTolerances{});
+  EXPECT_EQ(find(checks, "impulse moment").count, 0);
+  // Half the spin: the line 5 cm from the centre, 2 cm beside the ball (radius 3 cm).
+  checks = verifyTrajectory(offCentreHit(0.5 * spin), VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "impulse moment").worst, 0.05 - 0.03, 2e-3);
+  // A spin that changes in mid-slide: 0.1 rad/s over one slice of 0.1 s at the bar's radius
+  // of gyration sqrt(I / m) = 0.116 m is 0.116 m/s^2.
+  Trajectory t = offCentreHit(spin);
+  for (int s = 6; s < t.slices; ++s) {
+    const Eigen::Quaterniond q(
+        Eigen::AngleAxisd(spin * (s - 2) * t.dt + 0.01 * (s - 5), Eigen::Vector3d::UnitZ()));
+    auto& p = t.frames[1].poses[s];
+    p = {p[0], p[1], 1, q.w(), q.x(), q.y(), q.z()};
+  }
+  checks = verifyTrajectory(t, VerifyTolerances{});
+  EXPECT_NEAR(find(checks, "slide spin").worst, std::sqrt(I / 0.5) * 0.1 / 0.1, 1e-3);
+}
+
 TEST(Verify, SignedDistanceClosedForms) {
   TrajectoryFrame a{"a", "sphere", {0.1}, 0.05, 0, {}, "object", {}, {}};
   TrajectoryFrame box{"b", "ssBox", {0.4, 0.2, 0.1, 0.02}, 0.02, 0, {}, "object", {}, {}};
