@@ -122,7 +122,7 @@ int run(int argc, char** argv) {
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
-       noKeepFeasible = false;
+       noKeepFeasible = false, slideSpin = false;
   std::string hitWindUp = "both";
   double pushCone = pathopt::PathOptions().pushNormalCone;
   std::string curvature = "exact", traceLevelsText;
@@ -233,6 +233,10 @@ int run(int argc, char** argv) {
               "P3 fails (both), or the joint-space line between P2's still keyframes (off) "
               "(PathOptions::hitWindUp, hitWindUpAtOrigin, hitWindUpRetry; docs/pathopt.md)",
               {"both", "contact", "origin", "off"});
+  args.flag("slide-spin", &slideSpin,
+            "struck objects slide as rigid bodies that spin: P3 changes their spin by the "
+            "impulse's moment about the centre of mass (PathOptions::slideSpin; off: slides "
+            "translate without turning; docs/pathopt.md)");
   args.flag("smooth-path", &smoothPath,
             "P3 with corner rows for box and capsule pairs, the rest term and the warm-start "
             "bound push (PathOptions::collisionVertexRows, pathToRest, pathBoundPush; "
@@ -327,6 +331,7 @@ int run(int argc, char** argv) {
   po.angularSwitchRule = !linearSwitchRule;
   po.pushNormalCone = pushCone;
   po.keepFeasibleIterate = !noKeepFeasible;
+  po.slideSpin = slideSpin;
   po.solver.keptPatience = keptPatience;
   po.hitWindUp = hitWindUp != "off";
   po.hitWindUpAtOrigin = hitWindUp == "origin";

@@ -6,6 +6,7 @@
 /// rotation difference is vec(qa^* qb) (half the rotation vector for small angles).
 
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -129,18 +130,32 @@ class PositionHold : public PathTerm {
   int frame_;
 };
 
-/// World rotation of `frame` equal at t-1 and t (3 rows; no spin in flight).
+/// World rotation of `frame` equal at t-1 and t (3 rows; no spin in flight). With a free
+/// axis u (unit, in the frame's own coordinates): only the two rows across u, so the frame
+/// may turn about u between the slices (a struck object that starts to spin on its support
+/// keeps its tilt).
 class RotationHold : public PathTerm {
  public:
   RotationHold(PathContext& ctx, int t, int frame);
+  RotationHold(PathContext& ctx, int t, int frame, const Eigen::Vector3d& freeAxis);
   bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                          Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
  private:
+  void full(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+            Eigen::Ref<Eigen::MatrixXd> J) const;
   int frame_;
+  bool projected_ = false;
+  Eigen::Matrix<double, 3, 2> across_;  ///< orthonormal basis across the free axis
 };
+
+/// World angular velocity change of `frame` over slices s0, s1, s2 (dt apart, rad/s):
+/// (2 vec(R2 R1^-1) - 2 vec(R1 R0^-1)) / dt, and its derivative per slice (3 x numQ).
+Eigen::Vector3d angularVelocityChange(const geometry::SceneState& s0, const geometry::SceneState& s1,
+                                      const geometry::SceneState& s2, int frame, double dt,
+                                      Eigen::MatrixXd J[3]);
 
 /// Angular velocity change of `frame` across slice t (3 rows, rad/s, world axes):
 /// (2 vec(R(t) R(t-1)^-1) - 2 vec(R(t-1) R(t-2)^-1)) / dt with rotations as unit quaternions.
@@ -199,9 +214,13 @@ class ThrowSwing : public PathTerm {
 /// backward differences with step dt, (p(t) - 2 p(t-1) + p(t-2)) / dt; on keyframes (P2)
 /// the slices' own time gaps T1 = time(t-1) - time(t-2), T2 = time(t) - time(t-1) give
 /// (p(t) - p(t-1)) / T2 - (p(t-1) - p(t-2)) / T1: one slide keeps one velocity across them.
+///
+/// `centre`: the point of the frame whose velocity counts (frame coordinates): the centre of
+/// mass of its body, which keeps a constant velocity while the body spins.
 class PlanarAcceleration : public PathTerm {
  public:
-  PlanarAcceleration(PathContext& ctx, int t, int frame, int support);
+  PlanarAcceleration(PathContext& ctx, int t, int frame, int support,
+                     const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
   bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                          Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
@@ -212,6 +231,7 @@ class PlanarAcceleration : public PathTerm {
   /// window slice.
   Eigen::Vector3d velocityChange(const Eigen::VectorXd& x, std::vector<Eigen::MatrixXd>& Jp) const;
   int frame_, support_;
+  Eigen::Vector3d centre_;
   double c_[3];  ///< coefficients of p(t-2), p(t-1), p(t) in the velocity change (1/s)
 };
 
@@ -328,10 +348,19 @@ struct ImpulseWindow {
   static ImpulseWindow path(int t, double dt);
 };
 
+/// Momentum exchange of an impulse: the struck body's change m_Y dv_Y + lambda n = 0 (and,
+/// for a flying or sliding striker, m_X dv_X + m_Y dv_Y = 0), in the slide plane when Y
+/// slides. The velocities are those of the bodies' centres of mass (setCentres; the frame
+/// origins by default), which differ from a frame's origin once a body spins.
 class Impulse : public PathTerm {
  public:
   Impulse(PathContext& ctx, ImpulseWindow window, int striker, int struck, int lambdaVar,
           double massX, double massY, bool momentum, int slideSupport);
+  /// The centres of mass of the striker's and the struck body, in the frames' coordinates.
+  void setCentres(const Eigen::Vector3d& centreX, const Eigen::Vector3d& centreY) {
+    cx_ = centreX;
+    cy_ = centreY;
+  }
   bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
                          Eigen::Ref<Eigen::MatrixXd> H) const override;
  protected:
@@ -342,6 +371,91 @@ class Impulse : public PathTerm {
   int x_, y_, support_;
   double mx_, my_;
   bool momentum_;
+  Eigen::Vector3d cx_ = Eigen::Vector3d::Zero(), cy_ = Eigen::Vector3d::Zero();
+};
+
+/// The contact point of an impulse whose moment turns a body: c = o_Y + u t + v n, o_Y the
+/// struck body's centre of mass (`centreStruck`, in the struck frame's coordinates), n the
+/// contact normal (struck to striker), t = (z x n) / |z x n| its tangent in the plane of
+/// `plane` (the support the bodies spin on), (u, v) two decision variables. A point of the
+/// line of action of the impulse: where in a flat contact (a tip's face on a shaft's side)
+/// the impulse acts is the optimiser's choice, within the contact patch (ContactPatch).
+///
+/// When one of the two frames is a ball (its core is a point) the line of action passes
+/// through its centre: `through` names it, c is its origin and there are no variables.
+struct ContactPatchVars {
+  int striker = -1, struck = -1, plane = -1, uVar = -1, vVar = -1, through = -1;
+  Eigen::Vector3d centreStruck = Eigen::Vector3d::Zero();
+};
+
+/// The contact point at a state with its derivatives: Jc (3 x numQ), Juv (by u and v);
+/// the normal, the plane's normal and their Jacobians.
+struct PatchPoint {
+  Eigen::Vector3d c, n, z, t;
+  Eigen::MatrixXd Jc, Jn, Jz;
+  Eigen::Matrix<double, 3, 2> Juv;
+};
+PatchPoint patchPoint(const geometry::SceneState& s, const ContactPatchVars& p, double u, double v);
+
+/// The moment arm about the plane's normal of the impulse's line through c for a body with
+/// centre of mass o (`centre`, coordinates of `frame`): m = ((c - o) x n) . z, with dm/dq
+/// (1 x numQ) and dm/d(u, v).
+double momentArm(const geometry::SceneState& s, const PatchPoint& c, int frame,
+                 const Eigen::Vector3d& centre, Eigen::MatrixXd& Jq, Eigen::RowVector2d& Juv);
+
+/// The contact point within both bodies, inflated by `tolerance` (2 rows <= 0, m): signed
+/// distance(c, striker) - tolerance and signed distance(c, struck) - tolerance. Two touching
+/// bodies meet in their contact patch: a flat contact lets c move along it, a rounded one
+/// about sqrt(2 r tolerance) off the touching point.
+class ContactPatch : public PathTerm {
+ public:
+  ContactPatch(PathContext& ctx, int t, const ContactPatchVars& vars, double tolerance);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  ContactPatchVars p_;
+  double tolerance_;
+};
+
+/// How an impulse's moment enters a spinning body's Spin row: the contact (its point's
+/// variables and the frames), the force on the body `forceSign` * lambda n (-1 for the
+/// struck body, +1 for the striker's), the window slice of the contact, the body's centre
+/// of mass (coordinates of the spinning frame) and its inverse moment of inertia about z.
+struct SpinContact {
+  ContactPatchVars patch;
+  int lambdaVar = -1, slice = 0;
+  double forceSign = -1, inverseInertia = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+};
+
+/// Spin of a body on a support about the support's normal z (1 row, rad/s): the change of
+/// its angular velocity w . z across a window, less the change the moment of an impulse
+/// makes (Euler's equation integrated over the exchange, seed eq. 4 restricted to the plane),
+///   (w_after - w_before) - forceSign lambda ((c - o) x n) . z / I_z,
+/// c the contact point, o the centre of mass. Path form (P3): slices t-2, t-1, t and
+/// w . z = 2 z . vec(R(k) R(k-1)^-1) / dt from world rotations, so the window may span the
+/// switch that starts the slide. Keyframe form (P2): w from the planar joint's angle phi,
+/// sum_k coefficients[k] phi(slice k) (the slices' own time gaps), every slice in one planar
+/// joint. Without a contact, a frictionless slide spins at a constant rate. The row is
+/// scaled by `radius` (m), the body's radius of gyration about z, so that it reads as the
+/// velocity change of a point that far from the axis (m/s, like the slide's own rows): a
+/// small ball's spin, which a tiny moment arm changes by radians per second, is then no
+/// stiffer than its slide.
+class Spin : public PathTerm {
+ public:
+  Spin(PathContext& ctx, std::vector<int> slices, int frame, int support,
+       std::vector<double> phiCoefficients, std::optional<SpinContact> contact, double radius);
+  bool isLinear() const override { return !phi_.empty() && !contact_; }
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_, support_;
+  std::vector<double> phi_;
+  std::vector<int> phiQ_;
+  std::optional<SpinContact> contact_;
+  double dt_, radius_;
 };
 
 /// The flying striker's velocity change along the normal z of the plane the struck object
@@ -360,6 +474,16 @@ class StrikerRebound : public PathTerm {
   ImpulseWindow w_;
   int x_, y_, support_;
   double mx_;
+};
+
+/// Bodies that spin on their support (inverse moments of inertia about its normal, 0 for
+/// none; the striker body's centre of mass in the striker frame's coordinates, the struck
+/// one's in the patch): their spin change adds lambda m^2 / I_z to the contact's normal
+/// velocity change, m the moment arm of the contact point.
+struct ApproachSpin {
+  ContactPatchVars patch;
+  double inverseInertiaX = 0, inverseInertiaY = 0;
+  Eigen::Vector3d centreX = Eigen::Vector3d::Zero();
 };
 
 /// Newton's restitution bound on an impulse exchange (P3, exchange at slice t over the
@@ -382,7 +506,8 @@ class ImpulseApproach : public PathTerm {
   /// inverseMass*: 1/m of the bodies (0 for a striker the robot moves); support*: the
   /// frame whose x-y plane the object slides on after the exchange, -1 in flight.
   ImpulseApproach(PathContext& ctx, int t, int striker, int struck, int lambdaVar,
-                  double inverseMassX, int supportX, double inverseMassY, int supportY);
+                  double inverseMassX, int supportX, double inverseMassY, int supportY,
+                  const ApproachSpin& spin = ApproachSpin());
  protected:
   void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                Eigen::Ref<Eigen::MatrixXd> J) const override;
@@ -390,6 +515,9 @@ class ImpulseApproach : public PathTerm {
   int x_, y_;
   double dt_, invMx_, invMy_;
   int supX_, supY_;
+  ContactPatchVars patch_;
+  double invIx_, invIy_;
+  Eigen::Vector3d centreX_;
 };
 
 /// The direction of a straight-line push: the unit vector at angle theta (an extra decision

@@ -24,10 +24,10 @@ std::string pairName(const PathContext& ctx, int t, int a, int b, const char* wh
 /// costs no distance query, where the differences cost 24, and it is exact to rounding,
 /// which the numeric curvature of the impulse and push rows (differences of this Jacobian)
 /// needs: differences of differences with 1e-7 steps leave errors of about 1e-2.
-Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b,
-                               const collision::DistanceResult& r) {
-  Eigen::MatrixXd Jn;
-  if (collision::contactNormalJacobian(s, a, b, r, Jn)) return Jn;
+/// d(f(distance result))/dq (3 x n) by central differences of the distance query over the
+/// 6 + 6 rigid-motion coordinates of the two frames, chained with their Jacobians.
+template <class F>
+Eigen::MatrixXd differencedJacobian(const geometry::SceneState& s, int a, int b, F f) {
   const auto& scene = s.scene();
   const geometry::Shape& sa = scene.frame(a).shape;
   const geometry::Shape& sb = scene.frame(b).shape;
@@ -47,8 +47,8 @@ Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b,
         P.rot.normalize();
       }
     }
-    const Eigen::Vector3d np = collision::shapeDistance(sa, pa[0], sb, pb[0]).normal;
-    const Eigen::Vector3d nm = collision::shapeDistance(sa, pa[1], sb, pb[1]).normal;
+    const Eigen::Vector3d np = f(collision::shapeDistance(sa, pa[0], sb, pb[0]));
+    const Eigen::Vector3d nm = f(collision::shapeDistance(sa, pa[1], sb, pb[1]));
     D.col(i) = (np - nm) / (2 * h);
   }
   Eigen::MatrixXd Jpa, Jwa, Jpb, Jwb;
@@ -60,6 +60,108 @@ Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b,
          D.block<3, 3>(0, 9) * Jwb;
 }
 
+Eigen::MatrixXd normalJacobian(const geometry::SceneState& s, int a, int b,
+                               const collision::DistanceResult& r) {
+  Eigen::MatrixXd Jn;
+  if (collision::contactNormalJacobian(s, a, b, r, Jn)) return Jn;
+  return differencedJacobian(s, a, b, [](const collision::DistanceResult& d) { return d.normal; });
+}
+
+/// Skew-symmetric matrix of v (v x w = skew(v) w).
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+/// The extra variables of a Spin row with a contact: lambda, then the contact point's u
+/// and v where it has them (P2 has u only).
+std::vector<int> contactVars(const SpinContact& c) {
+  std::vector<int> v{c.lambdaVar};
+  if (c.patch.uVar >= 0) v.push_back(c.patch.uVar);
+  if (c.patch.uVar >= 0 && c.patch.vVar >= 0) v.push_back(c.patch.vVar);
+  return v;
+}
+
+}  // namespace
+
+PatchPoint patchPoint(const geometry::SceneState& s, const ContactPatchVars& p, double u, double v) {
+  PatchPoint c;
+  const collision::DistanceResult r = collision::frameDistance(s, p.striker, p.struck);
+  c.n = r.normal;
+  c.Jn = normalJacobian(s, p.striker, p.struck, r);
+  c.z = s.rotation(p.plane).col(2);
+  s.jacobianVector(p.plane, Eigen::Vector3d::UnitZ(), c.Jz);
+  const Eigen::Vector3d w = c.z.cross(c.n);
+  const double wn = w.norm();
+  Eigen::MatrixXd Jt;
+  if (wn > 1e-9) {
+    c.t = w / wn;
+    const Eigen::MatrixXd Jw = skew(c.z) * c.Jn - skew(c.n) * c.Jz;
+    Jt = (Eigen::Matrix3d::Identity() - c.t * c.t.transpose()) * Jw / wn;
+  } else {
+    // A normal along the plane's normal: its force has no moment about it, any tangent does.
+    c.t = c.z.unitOrthogonal();
+    Jt = Eigen::MatrixXd::Zero(3, c.Jn.cols());
+  }
+  if (p.through >= 0) {
+    c.c = s.position(p.through);
+    s.jacobianPosition(p.through, Eigen::Vector3d::Zero(), c.Jc);
+    c.Juv.setZero();
+    return c;
+  }
+  Eigen::MatrixXd Jo;
+  s.jacobianPosition(p.struck, p.centreStruck, Jo);
+  c.c = s.position(p.struck, p.centreStruck) + u * c.t + v * c.n;
+  c.Jc = Jo + u * Jt + v * c.Jn;
+  c.Juv.col(0) = c.t;
+  c.Juv.col(1) = c.n;
+  return c;
+}
+
+double momentArm(const geometry::SceneState& s, const PatchPoint& c, int frame,
+                 const Eigen::Vector3d& centre, Eigen::MatrixXd& Jq, Eigen::RowVector2d& Juv) {
+  const Eigen::Vector3d d = c.c - s.position(frame, centre);
+  Eigen::MatrixXd Jo;
+  s.jacobianPosition(frame, centre, Jo);
+  const Eigen::Vector3d nz = c.n.cross(c.z);
+  Jq = nz.transpose() * (c.Jc - Jo) + c.z.cross(d).transpose() * c.Jn + d.cross(c.n).transpose() * c.Jz;
+  Juv = nz.transpose() * c.Juv;
+  return d.cross(c.n).dot(c.z);
+}
+
+ContactPatch::ContactPatch(PathContext& ctx, int t, const ContactPatchVars& vars, double tolerance)
+    : PathTerm(pairName(ctx, t, vars.striker, vars.struck, "patch"), "impulse", ctx, {t}, 2,
+               {vars.uVar, vars.vVar}),
+      p_(vars), tolerance_(tolerance) {
+  declareFrame(0, vars.striker);
+  declareFrame(0, vars.struck);
+  declareFrame(0, vars.plane);
+  declareExtra(0);
+  declareExtra(1);
+}
+
+void ContactPatch::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                           Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s = st(0, x);
+  const PatchPoint c = patchPoint(s, p_, x[variables()[extraCol(0)]], x[variables()[extraCol(1)]]);
+  const int frames[2] = {p_.striker, p_.struck};
+  for (int i = 0; i < 2; ++i) {
+    const int f = frames[i];
+    const auto& shape = s.scene().frame(f).shape;
+    const collision::DistanceResult r = collision::pointShapeDistance(0.0, c.c, shape, s.pose(f));
+    v[i] = r.distance - tolerance_;
+    // The distance moves with the point along the normal, and against the motion of the
+    // shape's closest core point.
+    Eigen::MatrixXd Jk;
+    s.jacobianWorldPoint(f, r.pointB - shape.radius * r.normal, Jk);
+    addBlock(J, i, 0, r.normal.transpose() * (c.Jc - Jk));
+    J(i, extraCol(0)) += r.normal.dot(c.Juv.col(0));
+    J(i, extraCol(1)) += r.normal.dot(c.Juv.col(1));
+  }
+}
+
+namespace {
 }  // namespace
 
 Distance::Distance(PathContext& ctx, int t, int a, int b, double sign, double offset,
@@ -242,12 +344,12 @@ void Impulse::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
   for (int k = 0; k < n; ++k) {
     const auto& s = st(k, x);
     if (w_.cy[k] != 0) {
-      dvy += w_.cy[k] * s.position(y_);
-      s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
+      dvy += w_.cy[k] * s.position(y_, cy_);
+      s.jacobianPosition(y_, cy_, Jy[k]);
     }
     if (momentum_ && w_.cx[k] != 0) {
-      dvx += w_.cx[k] * s.position(x_);
-      s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx[k]);
+      dvx += w_.cx[k] * s.position(x_, cx_);
+      s.jacobianPosition(x_, cx_, Jx[k]);
     }
   }
   const auto& sc = st(kc, x);
@@ -331,13 +433,97 @@ void StrikerRebound::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorX
   J(0, extraCol(0)) -= z.dot(r.normal);
 }
 
+Spin::Spin(PathContext& ctx, std::vector<int> slices, int frame, int support,
+           std::vector<double> phiCoefficients, std::optional<SpinContact> contact, double radius)
+    : PathTerm(contact ? pairName(ctx, slices[contact->slice], contact->patch.striker, contact->patch.struck,
+                                  contact->forceSign < 0 ? "spinImpulse" : "strikerSpin")
+                       : "spin:" + ctx.config(slices.back()).frame(frame).name + "@" +
+                             std::to_string(slices.back()),
+               contact ? "impulse" : "dynamics", ctx, slices, 1,
+               contact ? contactVars(*contact) : std::vector<int>{}),
+      frame_(frame), support_(support), phi_(std::move(phiCoefficients)), contact_(contact),
+      dt_(ctx.layout().dt), radius_(radius) {
+  const int n = numSlices();
+  if (phi_.empty()) {
+    if (n != 3) throw std::logic_error("Spin: the path form needs the slices t-2, t-1, t");
+    for (int k = 0; k < n; ++k) declareFrame(k, frame);
+  } else {
+    if (static_cast<int>(phi_.size()) != n)
+      throw std::logic_error("Spin: one coefficient per slice");
+    for (int k = 0; k < n; ++k) {
+      const int q = cfg(k).qStart(frame);
+      if (q < 0 || cfg(k).frame(frame).joint.type != geometry::JointType::kPlanar)
+        throw std::logic_error("Spin: '" + cfg(k).frame(frame).name + "' has no planar joint at slice " +
+                               std::to_string(slice(k)));
+      phiQ_.push_back(q + 2);
+      declareQ(k, {q + 2});
+    }
+  }
+  declareFrame(n - 1, support);
+  if (contact_) {
+    declareFrame(contact_->slice, contact_->patch.striker);
+    declareFrame(contact_->slice, contact_->patch.struck);
+    declareFrame(contact_->slice, contact_->patch.plane);
+    declareFrame(contact_->slice, frame);
+    for (std::size_t e = 0; e < contactVars(*contact_).size(); ++e) declareExtra(static_cast<int>(e));
+  }
+}
+
+void Spin::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                   Eigen::Ref<Eigen::MatrixXd> J) const {
+  const int n = numSlices();
+  v[0] = 0;
+  if (phi_.empty()) {
+    const auto& s2 = st(2, x);
+    Eigen::MatrixXd Jw[3], Jz;
+    const Eigen::Vector3d dw = angularVelocityChange(st(0, x), st(1, x), s2, frame_, dt_, Jw);
+    const Eigen::Vector3d z = s2.rotation(support_).col(2);
+    v[0] = radius_ * z.dot(dw);
+    for (int k = 0; k < 3; ++k) addBlock(J, 0, k, radius_ * z.transpose() * Jw[k]);
+    s2.jacobianVector(support_, Eigen::Vector3d::UnitZ(), Jz);
+    addBlock(J, 0, 2, radius_ * dw.transpose() * Jz);
+  } else {
+    for (int k = 0; k < n; ++k) {
+      const auto& s = st(k, x);
+      v[0] += radius_ * phi_[k] * s.q()[phiQ_[k]];
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(1, s.q().size());
+      M(0, phiQ_[k]) = radius_ * phi_[k];
+      addBlock(J, 0, k, M);
+    }
+  }
+  if (!contact_) return;
+  const SpinContact& c = *contact_;
+  const auto& sc = st(c.slice, x);
+  const bool hasU = c.patch.uVar >= 0, hasV = hasU && c.patch.vVar >= 0;
+  const PatchPoint pc = patchPoint(sc, c.patch, hasU ? x[variables()[extraCol(1)]] : 0.0,
+                                   hasV ? x[variables()[extraCol(2)]] : 0.0);
+  Eigen::MatrixXd Jm;
+  Eigen::RowVector2d Juv;
+  const double m = momentArm(sc, pc, frame_, c.centre, Jm, Juv);
+  const double lambda = x[variables()[extraCol(0)]];
+  const double k = radius_ * c.forceSign * c.inverseInertia;
+  v[0] -= k * lambda * m;
+  addBlock(J, 0, c.slice, -k * lambda * Jm);
+  J(0, extraCol(0)) -= k * m;
+  if (hasU) J(0, extraCol(1)) -= k * lambda * Juv[0];
+  if (hasV) J(0, extraCol(2)) -= k * lambda * Juv[1];
+}
+
 ImpulseApproach::ImpulseApproach(PathContext& ctx, int t, int striker, int struck, int lambdaVar,
                                  double inverseMassX, int supportX, double inverseMassY,
-                                 int supportY)
+                                 int supportY, const ApproachSpin& spin)
     : PathTerm(pairName(ctx, t, striker, struck, "restitution"), "impulse", ctx, {t - 2, t - 1, t},
-               1, {lambdaVar}),
+               1,
+               spin.patch.uVar >= 0 ? std::vector<int>{lambdaVar, spin.patch.uVar, spin.patch.vVar}
+                                    : std::vector<int>{lambdaVar}),
       x_(striker), y_(struck), dt_(ctx.time(t) - ctx.time(t - 1)), invMx_(inverseMassX),
-      invMy_(inverseMassY), supX_(supportX), supY_(supportY) {
+      invMy_(inverseMassY), supX_(supportX), supY_(supportY), patch_(spin.patch),
+      invIx_(spin.inverseInertiaX), invIy_(spin.inverseInertiaY), centreX_(spin.centreX) {
+  if (patch_.plane >= 0) declareFrame(2, patch_.plane);
+  if (patch_.uVar >= 0) {
+    declareExtra(1);
+    declareExtra(2);
+  }
   for (int k = 0; k < 3; ++k) {
     declareFrame(k, striker);
     declareFrame(k, struck);
@@ -379,6 +565,25 @@ void ImpulseApproach::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vector
   };
   body(invMx_, supX_);
   body(invMy_, supY_);
+  // A spinning body adds the normal velocity its spin change gives the contact point:
+  // lambda m^2 / I_z for the moment arm m about its support's normal.
+  Eigen::RowVector2d dkuv = Eigen::RowVector2d::Zero();
+  if (patch_.plane >= 0) {
+    const bool free = patch_.uVar >= 0;
+    const PatchPoint pc = patchPoint(s2, patch_, free ? x[variables()[extraCol(1)]] : 0.0,
+                                     free ? x[variables()[extraCol(2)]] : 0.0);
+    auto spin = [&](double invI, int frame, const Eigen::Vector3d& centre) {
+      if (invI == 0) return;
+      Eigen::MatrixXd Jm;
+      Eigen::RowVector2d Juv;
+      const double m = momentArm(s2, pc, frame, centre, Jm, Juv);
+      k += invI * m * m;
+      dk += 2 * invI * m * Jm;
+      dkuv += 2 * invI * m * Juv;
+    };
+    spin(invIx_, x_, centreX_);
+    spin(invIy_, y_, patch_.centreStruck);
+  }
   const double w = 2 / dt_;
   v[0] = lambda * k + w * d.dot(n);
   Eigen::MatrixXd Jc0, Jc1, Jy0, Jy1;
@@ -392,6 +597,10 @@ void ImpulseApproach::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vector
            w * (d.transpose() * Jn + n.transpose() * (s1.rotation(x_) - s0.rotation(x_)) * Jl) +
                lambda * dk);
   J(0, extraCol(0)) += k;
+  if (patch_.uVar >= 0) {
+    J(0, extraCol(1)) += lambda * dkuv[0];
+    J(0, extraCol(2)) += lambda * dkuv[1];
+  }
 }
 
 PushDirection pushDirection(const geometry::SceneState& s, int support, double theta) {

@@ -103,8 +103,10 @@ bool RotationHold::addExactCurvature(const Eigen::VectorXd& x, const Eigen::Vect
   const auto& s1 = st(1, x);
   const double sg = hemisphere(s0.pose(frame_).rot.conjugate() * s1.pose(frame_).rot);
   const std::vector<QuatFactor> f = {{0, frame_, true, &s0}, {1, frame_, false, &s1}};
+  // Projected rows weigh the full ones by across_ w.
+  const Eigen::Vector3d wf = projected_ ? Eigen::Vector3d(across_ * w.head<2>()) : Eigen::Vector3d(w.head<3>());
   addQuaternionProductCurvature(f, {colOffset(0) >= 0, colOffset(1) >= 0},
-                                sg * Eigen::Vector4d(0, w[0], w[1], w[2]),
+                                sg * Eigen::Vector4d(0, wf[0], wf[1], wf[2]),
                                 [&](int k, int l) { return block(H, k, l); });
   return true;
 }
@@ -151,7 +153,7 @@ bool PlanarAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen
   for (int k = 0; k < 3; ++k) {
     if (colOffset(k) < 0) continue;
     const auto& s = st(k, x);
-    geometry::addPointHessian(s, frame_, s.position(frame_), c[k] * m, block(H, k));
+    geometry::addPointHessian(s, frame_, s.position(frame_, centre_), c[k] * m, block(H, k));
   }
   if (colOffset(2) < 0) return true;
   geometry::addVectorHessian(s2, support_, local, dv, block(H, 2));
@@ -263,17 +265,17 @@ bool Impulse::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd&
     const auto& s = st(k, x);
     const bool active = colOffset(k) >= 0;
     if (w_.cy[k] != 0) {
-      dvy += w_.cy[k] * s.position(y_);
+      dvy += w_.cy[k] * s.position(y_, cy_);
       if (active) {
-        s.jacobianPosition(y_, Eigen::Vector3d::Zero(), Jy[k]);
-        geometry::addPointHessian(s, y_, s.position(y_), my_ * w_.cy[k] * (mu + mup), block(H, k));
+        s.jacobianPosition(y_, cy_, Jy[k]);
+        geometry::addPointHessian(s, y_, s.position(y_, cy_), my_ * w_.cy[k] * (mu + mup), block(H, k));
       }
     }
     if (momentum_ && w_.cx[k] != 0) {
-      dvx += w_.cx[k] * s.position(x_);
+      dvx += w_.cx[k] * s.position(x_, cx_);
       if (active) {
-        s.jacobianPosition(x_, Eigen::Vector3d::Zero(), Jx[k]);
-        geometry::addPointHessian(s, x_, s.position(x_), mx_ * w_.cx[k] * mup, block(H, k));
+        s.jacobianPosition(x_, cx_, Jx[k]);
+        geometry::addPointHessian(s, x_, s.position(x_, cx_), mx_ * w_.cx[k] * mup, block(H, k));
       }
     }
   }

@@ -75,8 +75,32 @@ RotationHold::RotationHold(PathContext& ctx, int t, int frame)
   declareFrame(1, frame);
 }
 
+RotationHold::RotationHold(PathContext& ctx, int t, int frame, const Eigen::Vector3d& freeAxis)
+    : PathTerm(at(ctx, t, frame, "tiltHold"), "dynamics", ctx, {t - 1, t}, 2), frame_(frame),
+      projected_(true) {
+  const Eigen::Vector3d u = freeAxis.normalized();
+  const Eigen::Vector3d e = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  across_.col(0) = (e - u * u.dot(e)).normalized();
+  across_.col(1) = u.cross(across_.col(0));
+  declareFrame(0, frame);
+  declareFrame(1, frame);
+}
+
 void RotationHold::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                            Eigen::Ref<Eigen::MatrixXd> J) const {
+  if (!projected_) {
+    full(x, v, J);
+    return;
+  }
+  Eigen::Vector3d v3;
+  Eigen::MatrixXd J3 = Eigen::MatrixXd::Zero(3, J.cols());
+  full(x, v3, J3);
+  v = across_.transpose() * v3;
+  J += across_.transpose() * J3;
+}
+
+void RotationHold::full(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                        Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& s0 = st(0, x);
   const auto& s1 = st(1, x);
   const Eigen::Quaterniond a = s0.pose(frame_).rot, b = s1.pose(frame_).rot;
@@ -118,6 +142,25 @@ AngularAcceleration::AngularAcceleration(PathContext& ctx, int t, int frame)
   for (int k = 0; k < 3; ++k) declareFrame(k, frame);
 }
 
+Eigen::Vector3d angularVelocityChange(const geometry::SceneState& s0, const geometry::SceneState& s1,
+                                      const geometry::SceneState& s2, int frame, double dt,
+                                      Eigen::MatrixXd J[3]) {
+  const Eigen::Quaterniond a = s0.pose(frame).rot, b = s1.pose(frame).rot, c = s2.pose(frame).rot;
+  // World-frame rotations from one slice to the next; a world angular velocity w at the
+  // later slice changes Q by 0.5 (0, w) Q, at the earlier one by -0.5 Q (0, w).
+  const Eigen::Quaterniond Q1 = b * a.conjugate(), Q2 = c * b.conjugate();
+  const double g1 = hemisphere(Q1), g2 = hemisphere(Q2), k = 2.0 / dt;
+  const Eigen::Quaterniond one = Eigen::Quaterniond::Identity();
+  Eigen::MatrixXd W0, W1, W2;
+  s0.jacobianAngular(frame, W0);
+  s1.jacobianAngular(frame, W1);
+  s2.jacobianAngular(frame, W2);
+  J[0] = (0.5 * k * g1 * sandwich(Q1, one)) * W0;
+  J[1] = (-0.5 * k * (g2 * sandwich(Q2, one) + g1 * sandwich(one, Q1))) * W1;
+  J[2] = (0.5 * k * g2 * sandwich(one, Q2)) * W2;
+  return k * (g2 * Q2.vec() - g1 * Q1.vec());
+}
+
 void AngularAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
                                   Eigen::Ref<Eigen::MatrixXd> J) const {
   const auto& s0 = st(0, x);
@@ -125,8 +168,6 @@ void AngularAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
   const auto& s2 = st(2, x);
   const Eigen::Quaterniond a = s0.pose(frame_).rot, b = s1.pose(frame_).rot,
                            c = s2.pose(frame_).rot;
-  // World-frame rotations from one slice to the next; a world angular velocity w at the
-  // later slice changes Q by 0.5 (0, w) Q, at the earlier one by -0.5 Q (0, w).
   const Eigen::Quaterniond Q1 = b * a.conjugate(), Q2 = c * b.conjugate();
   const double g1 = hemisphere(Q1), g2 = hemisphere(Q2), k = 2.0 / dt_;
   v = k * (g2 * Q2.vec() - g1 * Q1.vec());
@@ -140,9 +181,10 @@ void AngularAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Ve
   addBlock(J, 0, 2, (0.5 * k * g2 * sandwich(one, Q2)) * W2);
 }
 
-PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int support)
+PlanarAcceleration::PlanarAcceleration(PathContext& ctx, int t, int frame, int support,
+                                       const Eigen::Vector3d& centre)
     : PathTerm(at(ctx, t, frame, "slide"), "dynamics", ctx, {t - 2, t - 1, t}, 2),
-      frame_(frame), support_(support) {
+      frame_(frame), support_(support), centre_(centre) {
   if (ctx.layout().level == BoundLevel::kPath) {
     const double dt = ctx.layout().dt;
     c_[0] = 1.0 / dt;
@@ -168,8 +210,8 @@ Eigen::Vector3d PlanarAcceleration::velocityChange(const Eigen::VectorXd& x,
   Jp.assign(3, Eigen::MatrixXd());
   for (int k = 0; k < 3; ++k) {
     const auto& s = st(k, x);
-    dv += c[k] * s.position(frame_);
-    s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp[k]);
+    dv += c[k] * s.position(frame_, centre_);
+    s.jacobianPosition(frame_, centre_, Jp[k]);
   }
   return dv;
 }

@@ -13,6 +13,7 @@ std::string PathOptions::validate() const {
     out << "switchGapFraction must be in (0, 1). ";
   if (!(gravity >= 0)) out << "gravity must be >= 0. ";
   if (!(insideMargin >= 0) || !(aboveMargin >= 0)) out << "margins must be >= 0. ";
+  if (!(contactPatchTolerance > 0)) out << "contactPatchTolerance must be > 0. ";
   if (!(endOnPushCone > 0 && endOnPushCone <= M_PI / 2))
     out << "endOnPushCone must be in (0, pi/2] (is " << endOnPushCone << "). ";
   if (!(pushNormalCone >= 0 && pushNormalCone <= M_PI / 2))

@@ -25,6 +25,18 @@ struct PathOptions {
   double gravity = 9.81;  ///< m/s^2, along -z of the world
   double insideMargin = 0.02;  ///< inside: margin to every face of the object's box (m)
   double aboveMargin = 0.02;   ///< above: margin to every edge of the support's top (m)
+  /// Slides with spin: a struck object slides as a rigid body, its centre of mass at constant
+  /// velocity and its spin about the support's normal constant, both changed at an impulse
+  /// by the impulse and its moment about the centre of mass (Euler's equation about the
+  /// normal, with the body's moment of inertia from its shapes). Off: slides translate
+  /// without turning and the impulse's moment is ignored (the model of sessions 4-15, the
+  /// default: it finds more solutions, docs/pathopt.md). P3 only models the moment; P2 lets
+  /// a hit start any spin (a relaxation). docs/pathopt.md, "Session 16".
+  bool slideSpin = false;
+  /// Where an impulse's moment spins a body, its point of action lies within both bodies
+  /// inflated by this much (m; ContactPatch): anywhere on a flat contact, within about
+  /// sqrt(2 r tolerance) of a rounded one's touching point (4.5 mm for r = 1 cm).
+  double contactPatchTolerance = 1e-3;
   /// push: largest angle (rad) between the contact normal (from the pushed object to the
   /// pusher) and the backward push direction -d, in the vertical plane through d: the
   /// pusher must touch the object from behind, not from above (a normal along the support's

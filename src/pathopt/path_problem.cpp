@@ -9,6 +9,7 @@
 
 #include "collision/broad_phase.hpp"
 #include "collision/signed_distance.hpp"
+#include "geometry/inertia.hpp"
 #include "pathopt/features.hpp"
 #include "pathopt/path_layout.hpp"
 #include "pathopt/path_term.hpp"
@@ -33,6 +34,7 @@ struct PathProblem::Impl {
   std::vector<std::string> groups;
   double constantViolation = 0;
   std::vector<int> lambdaVars;
+  std::vector<std::pair<int, int>> patchVars;  ///< per impulse: its contact point's (u, v), or -1
   std::vector<int> pushAngleVars;  ///< per step: its push-direction variable, or -1
   std::vector<std::vector<int>> restingOn;  ///< per frame: frames it touches in the loaded scene
 
@@ -80,6 +82,39 @@ struct PathProblem::Impl {
     return false;
   }
 
+  /// A body's mass distribution for its spin on `support`: its centre of mass in f's
+  /// coordinates, its inverse moment of inertia about the support's normal through it, and
+  /// that normal in f's coordinates (the spin axis; constant while the body slides).
+  struct SpinBody {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
+    double inverseInertia = 0, gyration = 1;  ///< 1/I_z, sqrt(I_z / m) (m)
+    double reach = 0;  ///< radius about the centre of mass of a ball holding the body's shapes
+  };
+  SpinBody spinBody(int t, int f, int support) const {
+    const auto& cfg = ctx->config(t);
+    const auto& st = ctx->state(t, x0);
+    const int root = cfg.bodyRoot(f);
+    std::vector<geometry::MassPart> parts;
+    for (int g = 0; g < cfg.numFrames(); ++g)
+      if (cfg.bodyRoot(g) == root && cfg.frame(g).mass > 0)
+        parts.push_back({cfg.frame(g).mass, st.position(g), st.rotation(g),
+                         geometry::shapeInertia(cfg.frame(g).shape.type, cfg.frame(g).shape.size,
+                                                cfg.frame(g).mass)});
+    SpinBody b;
+    if (parts.empty()) return b;
+    const geometry::BodyInertia I = geometry::combineParts(parts);
+    for (int g = 0; g < cfg.numFrames(); ++g)
+      if (cfg.bodyRoot(g) == root && cfg.frame(g).shape.hasGeometry())
+        b.reach = std::max(b.reach, (st.position(g) - I.centre).norm() + 0.5 * cfg.frame(g).shape.size.norm());
+    const Eigen::Vector3d z = st.rotation(support).col(2);
+    b.centre = st.rotation(f).transpose() * (I.centre - st.position(f));
+    b.axis = st.rotation(f).transpose() * z;
+    const double Iz = z.dot(I.inertia * z);
+    b.inverseInertia = Iz > 1e-12 ? 1.0 / Iz : 0.0;
+    if (Iz > 1e-12) b.gyration = std::sqrt(Iz / I.mass);
+    return b;
+  }
+
   double bodyMass(int t, int f) const {
     const auto& s = ctx->config(t);
     const int root = s.bodyRoot(f);
@@ -107,6 +142,43 @@ struct PathProblem::Impl {
   void addCollisionPair(int t, const geometry::SceneState& st, int a, int b);
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
   std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
+  /// With PathOptions::slideSpin, the support on which a body of impulse c spins in P3 (the
+  /// struck object's slide after it, or a sliding striker's before it); -1 when neither
+  /// slides, at P1/P2 and without the option (translational slides ignore the moment).
+  int spinPlane(const ConstraintEffect& c) const {
+    const int s = layout.switchSlice[c.step];
+    if (s < 1 || !isP3() || !options.slideSpin) return -1;
+    const FrameMode& my = mode(s, c.frames[1]);
+    if (my.kind == ModeKind::kSlide) return my.parent;
+    const FrameMode& mx = mode(s - 1, model.configs[layout.epoch[s - 1]].bodyRoot(c.frames[0]));
+    return mx.kind == ModeKind::kSlide ? mx.parent : -1;
+  }
+  /// The frame of impulse c whose core is a point (a ball), -1 for none.
+  int ballOf(const ConstraintEffect& c) const {
+    for (int f : {c.frames[1], c.frames[0]}) {
+      const geometry::Shape& sh = scene->frame(f).shape;
+      if (sh.hasGeometry() && sh.type != geometry::ShapeType::kConvexMesh &&
+          sh.coreHalfExtents().norm() < 1e-9)
+        return f;
+    }
+    return -1;
+  }
+  /// The contact patch of impulse number i (constraint c), with its struck body's centre.
+  internal::ContactPatchVars patchOf(int i, const ConstraintEffect& c) const {
+    internal::ContactPatchVars p;
+    p.through = ballOf(c);
+    p.striker = c.frames[0];
+    p.struck = c.frames[1];
+    p.plane = spinPlane(c);
+    p.uVar = patchVars[i].first;
+    p.vVar = patchVars[i].second;
+    const int s = layout.switchSlice[c.step];
+    p.centreStruck = spinBody(s, p.struck, p.plane).centre;
+    return p;
+  }
+  /// Puts each impulse's contact point variables (u, v) where x's witness points are at its
+  /// contact slice.
+  void seedContactPoints(Eigen::VectorXd& x) const;
   bool projectableToP1(const ConstraintEffect& c) const;
   /// contactSeed's end-on guides of a push of `object` by `pusher` in step j: the push angle,
   /// or NaN when the pusher is not long.
@@ -160,11 +232,27 @@ void PathProblem::Impl::addVariables() {
       if (c.predicate == Predicate::kImpulse) {
         if (!impulseWindow(c)) {
           lambdaVars.push_back(-1);
+          patchVars.push_back({-1, -1});
           continue;
         }
         lambdaVars.push_back(problem.addVariable("impulse" + std::to_string(j), 0.0));
         x0.conservativeResize(x0.size() + 1);
         x0[x0.size() - 1] = 0.0;
+        // The impulse's point of action, where its moment spins a body (seeded by
+        // seedContactPoints once the slices have their values).
+        std::pair<int, int> patch{-1, -1};
+        // Within the struck body's reach of its centre of mass. P3 only: P2 leaves the spin
+        // a hit starts free (a relaxation; the exchange with this variable in P2's few
+        // keyframe rows made its solves stall).
+        if (spinPlane(c) >= 0 && ballOf(c) < 0) {
+          const int plane = spinPlane(c);
+          const double reach = spinBody(layout.switchSlice[j], c.frames[1], plane).reach;
+          patch.first = problem.addVariable("contact" + std::to_string(j) + "u", -reach, reach);
+          patch.second = problem.addVariable("contact" + std::to_string(j) + "v", -reach, reach);
+          x0.conservativeResize(x0.size() + 2);
+          x0.tail(2).setZero();
+        }
+        patchVars.push_back(patch);
       }
   // A push goes along a direction of its own choosing in the support's plane: one angle per
   // push step, held over the push. It starts pointing from the object towards the robot
@@ -226,6 +314,24 @@ std::optional<internal::ImpulseWindow> PathProblem::Impl::impulseWindow(
     w.constX = Eigen::Vector3d(0, 0, 0.5 * options.gravity * (T1 + T));
   }
   return w;
+}
+
+void PathProblem::Impl::seedContactPoints(Eigen::VectorXd& x) const {
+  int i = 0;
+  for (int j = 0; j < model.numSteps; ++j)
+    for (const auto& c : model.constraints[j]) {
+      if (c.predicate != Predicate::kImpulse) continue;
+      const int k = i++;
+      if (patchVars[k].first < 0) continue;
+      const internal::ContactPatchVars p = patchOf(k, c);
+      const auto& st = ctx->state(layout.switchSlice[j], x);
+      const collision::DistanceResult r = collision::frameDistance(st, p.striker, p.struck);
+      const internal::PatchPoint at = internal::patchPoint(st, p, 0.0, 0.0);
+      const Eigen::Vector3d d = 0.5 * (r.pointA + r.pointB) - at.c;
+      const double reach = spinBody(layout.switchSlice[j], p.struck, p.plane).reach;
+      x[p.uVar] = std::clamp(d.dot(at.t), -reach, reach);
+      if (p.vVar >= 0) x[p.vVar] = std::clamp(d.dot(at.n), -reach, reach);
+    }
 }
 
 void PathProblem::Impl::addCosts() {
@@ -321,30 +427,85 @@ void PathProblem::Impl::addModeTerms() {
           break;
         }
         case ModeKind::kSlide: {
-          // A slide is translational, like a flight: the object keeps its orientation (the
-          // impulse's torque is not modelled). A free yaw let P2 turn a struck hook by 90
-          // degrees about its origin with a zero impulse, and P3 spin it in one slice.
+          if (!options.slideSpin) {
+            // Translational slides (the default): the object keeps its orientation, as in a
+            // flight (the impulse's moment is not modelled). A free yaw let P2 turn a struck
+            // hook by 90 degrees about its origin with a zero impulse, and P3 spin it in one
+            // slice.
+            if (created) {
+              add(std::make_shared<internal::RotationHold>(*ctx, t, f), TermKind::kEquality);
+              if (!isP3())
+                add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
+            } else if (held) {
+              // P3: constant velocity slice by slice. P2: one velocity over the slide's
+              // keyframes after the one that started it, except across an impulse (a
+              // sliding striker or a second hit changes it there; P2 does not model that).
+              const bool keyframes = !isP3() && jointIn(t - 2, f, m.generation) &&
+                                     !impulseAt(t - 1, f);
+              const bool constantVelocity = (isP3() || keyframes) && !impulse;
+              // Where no velocity row links them, the two slices of a P2 switch (one
+              // instant) keep the slider in place, as for a flight.
+              std::vector<int> entries{2};
+              if (!constantVelocity && instantAfter(t))
+                for (int i = 0; i < cfg.frame(f).joint.dim(); ++i)
+                  if (i != 2) entries.push_back(i);
+              add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
+              if (constantVelocity)
+                add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
+                    TermKind::kEquality);
+            }
+            break;
+          }
+          // PathOptions::slideSpin. A slide is a rigid body's frictionless motion on its
+          // support: its centre of mass
+          // keeps its velocity in the support's plane and the body its spin about the
+          // support's normal (Spin), except where an impulse changes them (the exchange
+          // rows of addEffectTerms, with the impulse's moment about the centre of mass).
+          const SpinBody body = spinBody(t, f, m.parent);
           if (created) {
-            add(std::make_shared<internal::RotationHold>(*ctx, t, f), TermKind::kEquality);
-            if (!isP3())
+            if (isP3()) {
+              // The body keeps its tilt across the switch and may start to spin there.
+              add(std::make_shared<internal::RotationHold>(*ctx, t, f, body.axis),
+                  TermKind::kEquality);
+              if (!impulse && t >= 2)
+                add(std::make_shared<internal::Spin>(*ctx, std::vector<int>{t - 2, t - 1, t}, f,
+                                                     m.parent, std::vector<double>{}, std::nullopt,
+                                                     body.gyration),
+                    TermKind::kEquality);
+            } else {
+              // P2: the two slices of the switch are one instant.
+              add(std::make_shared<internal::RotationHold>(*ctx, t, f), TermKind::kEquality);
               add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
+            }
           } else if (held) {
-            // P3: constant velocity slice by slice. P2: one velocity over the slide's
-            // keyframes after the one that started it, except across an impulse (a
-            // sliding striker or a second hit changes it there; P2 does not model that).
+            // P3: constant velocity and spin slice by slice. P2: one velocity and one spin
+            // over the slide's keyframes after the one that started it, except across an
+            // impulse (a sliding striker or a second hit changes them there; P2 does not
+            // model that).
             const bool keyframes = !isP3() && jointIn(t - 2, f, m.generation) &&
                                    !impulseAt(t - 1, f);
             const bool constantVelocity = (isP3() || keyframes) && !impulse;
-            // Where no velocity row links them, the two slices of a P2 switch (one instant)
-            // keep the slider in place, as for a flight.
-            std::vector<int> entries{2};
-            if (!constantVelocity && instantAfter(t))
-              for (int i = 0; i < cfg.frame(f).joint.dim(); ++i)
-                if (i != 2) entries.push_back(i);
-            add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
-            if (constantVelocity)
-              add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent),
+            if (constantVelocity) {
+              add(std::make_shared<internal::PlanarAcceleration>(*ctx, t, f, m.parent, body.centre),
                   TermKind::kEquality);
+              // Within one planar joint the spin is the joint angle's rate: a linear row
+              // (the slices' own gaps at P2, dt at P3); across the switch that started the
+              // slide, world rotations.
+              std::vector<double> phi;
+              if (jointIn(t - 2, f, m.generation)) {
+                const double T1 = ctx->time(t - 1) - ctx->time(t - 2), T2 = ctx->time(t) - ctx->time(t - 1);
+                phi = {1.0 / T1, -1.0 / T1 - 1.0 / T2, 1.0 / T2};
+              }
+              add(std::make_shared<internal::Spin>(*ctx, std::vector<int>{t - 2, t - 1, t}, f,
+                                                   m.parent, phi, std::nullopt, body.gyration),
+                  TermKind::kEquality);
+            } else if (instantAfter(t)) {
+              // Where no velocity row links them, the two slices of a P2 switch (one
+              // instant) keep the slider in place, as for a flight.
+              std::vector<int> entries;
+              for (int i = 0; i < cfg.frame(f).joint.dim(); ++i) entries.push_back(i);
+              add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
+            }
           }
           break;
         }
@@ -431,12 +592,12 @@ void PathProblem::Impl::addEffectTerms() {
             add(std::make_shared<internal::Above>(*ctx, t, a, b, options.aboveMargin), TermKind::kInequality);
             break;
           case Predicate::kImpulse: {
-            int lambda = -1;
+            int lambda = -1, impulseIndex = -1;
             int count = 0;
             for (int jj = 0; jj <= j; ++jj)
               for (const auto& cc : model.constraints[jj])
                 if (cc.predicate == Predicate::kImpulse) {
-                  if (&cc == &c) lambda = lambdaVars[count];
+                  if (&cc == &c) lambda = lambdaVars[count], impulseIndex = count;
                   ++count;
                 }
             auto window = impulseWindow(c);
@@ -452,10 +613,40 @@ void PathProblem::Impl::addEffectTerms() {
                                         : flying;
             const FrameMode& my = mode(t, b);
             const int support = my.kind == ModeKind::kSlide ? my.parent : -1;
-            add(std::make_shared<internal::Impulse>(*ctx, *window, a, b, lambda,
-                                                    dynamic ? bodyMass(t, a) : 0.0, bodyMass(t, b),
-                                                    dynamic, support),
-                TermKind::kEquality);
+            // The bodies' centres of mass (their velocities are the ones momentum balances)
+            // and, for one that spins on a support, the moment of the impulse about it.
+            const int rootX = model.configs[ctx->epoch(before)].bodyRoot(a);
+            const int supportX = dynamic && mx.kind == ModeKind::kSlide ? mx.parent : -1;
+            const int plane = spinPlane(c);
+            const SpinBody bodyY = plane >= 0 ? spinBody(t, b, plane) : SpinBody();
+            const SpinBody bodyX = plane >= 0 ? spinBody(before, a, plane) : SpinBody();
+            auto impulse = std::make_shared<internal::Impulse>(*ctx, *window, a, b, lambda,
+                                                               dynamic ? bodyMass(t, a) : 0.0,
+                                                               bodyMass(t, b), dynamic, support);
+            if (options.slideSpin) impulse->setCentres(bodyX.centre, bodyY.centre);
+            add(impulse, TermKind::kEquality);
+            internal::ContactPatchVars patch;
+            if (plane >= 0) {
+              patch = patchOf(impulseIndex, c);
+              if (patch.uVar >= 0)
+                add(std::make_shared<internal::ContactPatch>(*ctx, window->slices[window->contact],
+                                                             patch, options.contactPatchTolerance),
+                    TermKind::kInequality);
+            }
+            auto spinRow = [&](int frame, int sup, double forceSign, const SpinBody& body) {
+              internal::SpinContact contact;
+              contact.patch = patch;
+              contact.lambdaVar = lambda;
+              contact.forceSign = forceSign;
+              contact.inverseInertia = body.inverseInertia;
+              contact.centre = body.centre;
+              contact.slice = 2;
+              add(std::make_shared<internal::Spin>(*ctx, window->slices, frame, sup,
+                                                   std::vector<double>{}, contact, body.gyration),
+                  TermKind::kEquality);
+            };
+            if (plane >= 0 && support >= 0) spinRow(b, support, -1.0, bodyY);
+            if (plane >= 0 && supportX >= 0) spinRow(rootX, supportX, 1.0, spinBody(before, rootX, supportX));
             // P3 only, as the bounds below it are relaxations: the rebound of a flying striker
             // off a sliding object, and the restitution bound (P3 has every striker's
             // velocity before the exchange, P2 only a flight's).
@@ -465,10 +656,14 @@ void PathProblem::Impl::addEffectTerms() {
                                                                bodyMass(t, a), support),
                     TermKind::kEquality);
               const int ts = window->slices[window->contact];
-              const int supportX = dynamic && mx.kind == ModeKind::kSlide ? mx.parent : -1;
+              internal::ApproachSpin spin;
+              spin.patch = patch;
+              spin.inverseInertiaX = supportX >= 0 ? bodyX.inverseInertia : 0.0;
+              spin.inverseInertiaY = support >= 0 ? bodyY.inverseInertia : 0.0;
+              spin.centreX = bodyX.centre;
               add(std::make_shared<internal::ImpulseApproach>(
                       *ctx, ts, a, b, lambda, dynamic ? 1.0 / bodyMass(t, a) : 0.0, supportX,
-                      1.0 / bodyMass(t, b), support),
+                      1.0 / bodyMass(t, b), support, spin),
                   TermKind::kInequality);
             }
             break;
@@ -618,6 +813,7 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
     const Eigen::VectorXd xi = self.interpolateFrom(*coarse, *coarseX);
     x0.head(xi.size()) = xi;
   }
+  seedContactPoints(x0);
   addCosts();
   if (options.regularisationWeight > 0) {
     std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
@@ -637,6 +833,11 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
     std::vector<int> lambdas;
     for (int v : lambdaVars)
       if (v >= 0) lambdas.push_back(v);
+    // The contact points too: where no impulse acts yet (lambda = 0) nothing else depends
+    // on them, and a variable in no term leaves the Newton system singular.
+    for (const auto& [u, v] : patchVars)
+      for (int i : {u, v})
+        if (i >= 0) lambdas.push_back(i);
     regularise(lambdas);
   }
   addModeTerms();
@@ -939,6 +1140,20 @@ Eigen::VectorXd PathProblem::interpolateFrom(const PathProblem& coarse,
         if (cfg.frame(f).joint.type != geometry::JointType::kFree || cfg.frame(f).parent >= 0) continue;
         const double tc = std::clamp(time, t0, t1);
         q[cfg.qStart(f) + 2] += 0.5 * I.options.gravity * (tc - t0) * (t1 - tc);
+      }
+      // A spinning slide (PathOptions::slideSpin): its centre of mass, not its origin, on
+      // the line between the keyframes, as the slide's rows have it.
+      for (int f = 0; f < cfg.numFrames() && fromSequence && I.options.slideSpin; ++f) {
+        if (I.mode(t, f).kind != ModeKind::kSlide || cfg.qStart(f) < 0) continue;
+        if (cfg.frame(f).joint.type != geometry::JointType::kPlanar) continue;
+        const int qs = cfg.qStart(f);
+        const Eigen::Vector2d c2 =
+            (cfg.frame(f).post.rot * I.spinBody(t, f, I.mode(t, f).parent).centre).head<2>();
+        auto centreAt = [&](const Eigen::VectorXd& qq) {
+          return Eigen::Vector2d(qq.segment<2>(qs) + Eigen::Rotation2Dd(qq[qs + 2]) * c2);
+        };
+        const Eigen::Vector2d c = (1 - a) * centreAt(keys[k].second) + a * centreAt(keys[k + 1].second);
+        q.segment<2>(qs) = c - Eigen::Rotation2Dd(q[qs + 2]) * c2;
       }
     }
     (void)K;

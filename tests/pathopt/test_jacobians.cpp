@@ -29,6 +29,7 @@ struct Case {
   const char* name;
   SceneSpec spec;
   Skeleton skeleton;
+  bool slideSpin = false;  ///< PathOptions::slideSpin
 };
 
 std::vector<Case> cases() {
@@ -37,6 +38,7 @@ std::vector<Case> cases() {
   const SceneSpec throwSpec = with({&SceneSpec::target});
   const SceneSpec slideGoal = with({&SceneSpec::secondBall, &SceneSpec::goalBlock});
   const SceneSpec flyTarget = with({&SceneSpec::secondBall, &SceneSpec::target});
+  const SceneSpec hook = with({&SceneSpec::secondBall, &SceneSpec::hook});
   return {
       // A hit followed by another step: P2 holds the exchange on the keyframes as well
       // (slide: constant velocity, flight: a ballistic arc between them).
@@ -48,6 +50,13 @@ std::vector<Case> cases() {
       {"hitSlide", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hitSlide("ball", "ball2", "table")}}},
       {"graspPush", two, {{grasp("gripper", "ball"), push("ball", "ball2", "table"), place("gripper", "ball", "table")}}},
       {"heldHit", two, {{grasp("gripper", "ball"), hit("ball", "ball2")}}},
+      // A struck hook spins (its centre of mass is off its origin and off the line of the
+      // impulse), and its tip strikes a ball and then a block while it slides: the spin
+      // exchanges of the struck and of the sliding striker's body (through a ball's centre,
+      // or at a point of the patch of two flat bodies), the tilt hold, the constant spin.
+      {"hookSpins", hook, {{grasp("gripper", "ball"), hitSlide("ball", "bar", "table"),
+                            hitSlide("barTip", "ball2", "table"), hitSlide("barTip", "block", "table")}},
+       true},
   };
 }
 
@@ -78,6 +87,7 @@ TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
   PathOptions o;
   o.slicesPerPhase = 4;
   o.throwSwingWeight = 10.0;  // the throws' P2s carry the swing term (any positive weight)
+  o.slideSpin = c.slideSpin;
   for (BoundLevel level : {BoundLevel::kPose, BoundLevel::kSequence, BoundLevel::kPath}) {
     PathProblem pp(scene, c.skeleton, level, o);
     const std::string where = std::string(c.name) + " P" + std::to_string(static_cast<int>(level));
@@ -96,19 +106,21 @@ TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
   o.slicesPerPhase = 4;
   for (const Case& c : cases()) {
     const Scene scene = armScene(c.spec);
+    o.slideSpin = c.slideSpin;
     PathProblem pp(scene, c.skeleton, BoundLevel::kPath, o);
     for (size_t i = 0; i < pp.problem().terms().size(); ++i) {
       groups.insert(pp.termGroup(i));
       // The impulse group's rows: the exchange, its restitution bound (P3 only) and a flying
       // striker's rebound off a sliding object; and the switch rule's angular rows.
       const std::string name = pp.problem().terms()[i].term->name();
-      for (const char* row : {"restitution:", "rebound:", "zeroAngAcc:"})
+      for (const char* row : {"restitution:", "rebound:", "zeroAngAcc:", "spin:", "spinImpulse:",
+                              "strikerSpin:", "tiltHold:", "patch:"})
         if (name.rfind(row, 0) == 0) groups.insert(std::string(row, std::strlen(row) - 1));
     }
   }
   for (const char* g : {"control", "homing", "static", "quaternion", "dynamics", "touch", "impulse",
-                        "restitution", "rebound", "zeroAngAcc", "inside", "above", "collision",
-                        "push"})
+                        "restitution", "rebound", "zeroAngAcc", "spin", "spinImpulse", "strikerSpin",
+                        "tiltHold", "patch", "inside", "above", "collision", "push"})
     EXPECT_TRUE(groups.count(g)) << g;
 }
 

@@ -2,8 +2,11 @@
 // Scenes for the path-optimisation tests, built in C++: a 5-joint arm on a pedestal next to
 // a table, balls, a target box beyond the arm's reach, and skeleton helpers.
 
+#include <cmath>
 #include <initializer_list>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "geometry/scene.hpp"
 #include "pathopt/skeleton.hpp"
@@ -54,6 +57,9 @@ struct SceneSpec {
   bool farBall = false;       ///< "farBall" on a stand far out of reach at (3, 0)
   bool goalBlock = false;     ///< "goal": a block standing on the table at (1.0, -0.25)
   bool standBall = false;     ///< "ball2" on a "stand" post at (0.75, -0.45), top at z = 0.8
+  bool hook = false;          ///< "bar" along x on the table at (0.75, 0.2), its "barTip" across
+                              ///< its +x end (a small hook whose centre of mass is off its
+                              ///< origin), and a flat "block" at (0.35, -0.25)
 };
 
 /// A spec with the given flags set: with({&SceneSpec::secondBall, &SceneSpec::goalBlock}).
@@ -107,6 +113,15 @@ inline Scene armScene(const SceneSpec& spec = {}) {
   if (spec.tray)
     addFixed(s, "tray", -1, Pose::translation(0.6, -0.3, 0.41),
              Shape::ssBox(Eigen::Vector3d(0.2, 0.2, 0.02), 0.005), geometry::kRoleSupport);
+  if (spec.hook) {
+    const int bar = addFixed(s, "bar", -1, Pose::translation(0.75, 0.2, 0.42),
+                             Shape::ssBox(Eigen::Vector3d(0.24, 0.03, 0.04), 0.01), obj, 0.2);
+    Pose tip = Pose::translation(0.11, -0.05, 0);
+    tip.rot = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+    addFixed(s, "barTip", bar, tip, Shape::ssBox(Eigen::Vector3d(0.1, 0.026, 0.04), 0.01), obj, 0.05);
+    addFixed(s, "block", -1, Pose::translation(0.35, -0.25, 0.42),
+             Shape::ssBox(Eigen::Vector3d(0.08, 0.05, 0.04), 0.01), obj, 0.15);
+  }
   if (spec.farBall)
     addFixed(s, "farBall", -1, Pose::translation(3.0, 0.0, 0.43),
              Shape::ssBox(Eigen::Vector3d::Constant(0.06), 0.03), obj, 0.2);
