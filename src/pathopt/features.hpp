@@ -189,6 +189,27 @@ class WorldAcceleration : public PathTerm {
   Eigen::Vector3d target_;
 };
 
+/// P2: a body that stays in free flight across another body's switch flies on one parabola.
+/// The ballistic arc through its keyframes a, b (before the switch) ends with the velocity
+/// the arc through c, d (after it; b and c are the switch's one instant) starts with:
+/// (p(b) - p(a)) / T1 - (p(d) - p(c)) / T2 + g (T1 + T2) / 2 = 0 (3 rows, m/s), T1, T2 the
+/// slices' time gaps, g the gravity vector. Without it P2 let a barely struck ball fall
+/// through the table in one phase and fly up onto the bucket in the next, and P3 started
+/// with a kink of 10 m/s in its velocity.
+class FlightContinuity : public PathTerm {
+ public:
+  FlightContinuity(PathContext& ctx, int d, int frame, const Eigen::Vector3d& gravity);
+  bool addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& weights,
+                         Eigen::Ref<Eigen::MatrixXd> H) const override;
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int frame_;
+  double c_[4];
+  Eigen::Vector3d offset_;
+};
+
 /// P2 cost of a throw's swing (3 rows, sqrt(weight) m): the hand starts the phase before
 /// the release at rest (a P2 keyframe) and reaches the flight's first velocity at the release
 /// with constant acceleration, so the thrown frame covers half the release velocity times the

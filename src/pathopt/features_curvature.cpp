@@ -141,6 +141,17 @@ bool WorldAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen:
   return true;
 }
 
+bool FlightContinuity::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
+                                         HRef H) const {
+  for (int k = 0; k < 4; ++k) {
+    if (colOffset(k) < 0) continue;
+    const auto& s = st(k, x);
+    geometry::addPointHessian(s, frame_, s.position(frame_), c_[k] * Eigen::Vector3d(w.head<3>()),
+                              block(H, k));
+  }
+  return true;
+}
+
 bool PlanarAcceleration::addExactCurvature(const Eigen::VectorXd& x, const Eigen::VectorXd& w,
                                            HRef H) const {
   const double* c = c_;

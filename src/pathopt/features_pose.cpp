@@ -233,6 +233,34 @@ void PlanarAcceleration::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vec
   }
 }
 
+FlightContinuity::FlightContinuity(PathContext& ctx, int d, int frame,
+                                   const Eigen::Vector3d& gravity)
+    : PathTerm(at(ctx, d - 1, frame, "flight"), "dynamics", ctx, {d - 3, d - 2, d - 1, d}, 3),
+      frame_(frame) {
+  const double T1 = ctx.time(d - 2) - ctx.time(d - 3), T2 = ctx.time(d) - ctx.time(d - 1);
+  if (!(T1 > 0 && T2 > 0))
+    throw std::logic_error("FlightContinuity: slices " + std::to_string(d - 3) + " to " +
+                           std::to_string(d) + " are not in time order");
+  c_[0] = -1.0 / T1;
+  c_[1] = 1.0 / T1;
+  c_[2] = 1.0 / T2;
+  c_[3] = -1.0 / T2;
+  offset_ = 0.5 * (T1 + T2) * gravity;
+  for (int j = 0; j < 4; ++j) declareFrame(j, frame);
+}
+
+void FlightContinuity::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                               Eigen::Ref<Eigen::MatrixXd> J) const {
+  v = offset_;
+  for (int k = 0; k < 4; ++k) {
+    const auto& s = st(k, x);
+    v += c_[k] * s.position(frame_);
+    Eigen::MatrixXd Jp;
+    s.jacobianPosition(frame_, Eigen::Vector3d::Zero(), Jp);
+    addBlock(J, 0, k, c_[k] * Jp);
+  }
+}
+
 ThrowSwing::ThrowSwing(PathContext& ctx, int start, int release, int next, int frame,
                        double gravity, double weight)
     : PathTerm(at(ctx, release, frame, "throwSwing"), "control", ctx, {start, release, next}, 3),

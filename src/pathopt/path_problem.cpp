@@ -416,13 +416,19 @@ void PathProblem::Impl::addModeTerms() {
               add(std::make_shared<internal::PositionHold>(*ctx, t, f), TermKind::kEquality);
           } else if (held) {
             // P2: the two slices of a switch are one instant, so a body flying through it
-            // keeps its position too (P2 has no flight dynamics; without this a thrown
-            // striker jumped a metre onto its target within the switch, RSS'18 p3).
+            // keeps its position too (P2's flight rows link keyframes a phase apart, not
+            // these two; without this a thrown striker jumped a metre onto its target within
+            // the switch, RSS'18 p3).
             std::vector<int> entries{3, 4, 5, 6};
             if (instantAfter(t)) entries = {0, 1, 2, 3, 4, 5, 6};
             add(std::make_shared<internal::JointHold>(*ctx, t, f, entries), TermKind::kEquality);
             if (isP3() && !impulse)
               add(std::make_shared<internal::WorldAcceleration>(*ctx, t, f, g), TermKind::kEquality);
+            // P2: a flight through another body's switch is one parabola across the
+            // keyframes of the two phases (an impulse on this body may change it there).
+            if (!isP3() && instantAfter(t - 1) && jointIn(t - 3, f, m.generation) &&
+                mode(t - 3, f).kind == ModeKind::kFree && !impulseAt(t - 1, f))
+              add(std::make_shared<internal::FlightContinuity>(*ctx, t, f, g), TermKind::kEquality);
           }
           break;
         }

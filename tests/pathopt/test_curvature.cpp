@@ -330,6 +330,10 @@ std::vector<ProgramCase> programCases() {
       {"arm throwLand",
        armScene(throwSpec),
        {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}});
+  out.push_back({"arm throwFlyAcross",
+                 armScene(with({&SceneSpec::secondBall, &SceneSpec::target})),
+                 {{grasp("gripper", "ball"), throwStep("gripper", "ball"), grasp("gripper", "ball2"),
+                   land("ball", "target")}}});
   out.push_back(
       {"arm hitSlideLand",
        armScene(slideGoal),
@@ -458,8 +462,8 @@ TEST(FeatureCurvature, ExactCurvatureMatchesDifferencedJacobiansAtRandomAndSolve
   EXPECT_EQ(tally.failures, 0);
   // Every feature with an exact form was compared (a tally of zero would make this vacuous).
   for (const char* kind :
-       {"quatNorm", "relHold", "posHold", "rotHold", "zeroAcc", "gravity", "slide", "touch",
-        "collision", "inside", "above", "pushLine", "pushForward"})
+       {"quatNorm", "relHold", "posHold", "rotHold", "zeroAcc", "gravity", "flight", "slide",
+        "touch", "collision", "inside", "above", "pushLine", "pushForward"})
     EXPECT_GT(tally.exact[kind], 0) << kind;
   // Impulse and push-normal rows are exact where the contact normal is (vertex-vertex or
   // vertex-face witnesses) and differenced elsewhere.

@@ -44,6 +44,9 @@ std::vector<Case> cases() {
       // (slide: constant velocity, flight: a ballistic arc between them).
       {"hitSlideLand", slideGoal, {{grasp("gripper", "ball"), hitSlide("ball", "ball2", "table"), land("ball2", "goal")}}},
       {"hitFlyLand", flyTarget, {{grasp("gripper", "ball"), hit("ball", "ball2"), land("ball2", "target")}}},
+      // The thrown ball flies on through the grasp of ball2: P2's flight continuity.
+      {"throwFlyAcross", flyTarget, {{grasp("gripper", "ball"), throwStep("gripper", "ball"),
+                                      grasp("gripper", "ball2"), land("ball", "target")}}},
       {"graspPlace", tray, {{grasp("gripper", "ball"), place("gripper", "ball", "tray")}}},
       {"throwLand", throwSpec, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), land("ball", "target")}}},
       {"hitFlying", two, {{grasp("gripper", "ball"), throwStep("gripper", "ball"), hit("ball", "ball2")}}},

@@ -69,6 +69,42 @@ TEST(PhysicsThrows, SequenceBoundHoldsAFlyingStrikerThroughTheHitSwitch) {
   EXPECT_LT((r.slices[s[2]].poses[ball].pos - r.slices[s[2] - 1].poses[ball].pos).norm(), 1e-6);
 }
 
+TEST(PhysicsThrows, SequenceBoundFliesAThrownBallOnOneArcThroughAnotherSwitch) {
+  // The ball, thrown at the target, flies on while the gripper grasps ball2 and lands a phase
+  // later. P2 has a ballistic arc per phase; the flight row makes the two one parabola.
+  // Without it P2's ball fell at 4.8 m/s at the grasp and rose at 4.3 m/s right after it
+  // (a bounce in mid-air), and P3 started with that kink in its velocity.
+  const Scene scene = armScene(with({&SceneSpec::secondBall, &SceneSpec::target}));
+  const Skeleton sk{{grasp("gripper", "ball"), throwStep("gripper", "ball"), grasp("gripper", "ball2"),
+                     land("ball", "target")}};
+  auto flightRows = [&](BoundLevel level) {
+    const PathProblem pp(scene, sk, level, testOptions());
+    std::vector<std::string> names;
+    for (const auto& t : pp.problem().terms())
+      if (t.term->name().rfind("flight:", 0) == 0) names.push_back(t.term->name());
+    return names;
+  };
+  const std::vector<std::string> p2 = flightRows(BoundLevel::kSequence);
+  ASSERT_EQ(p2.size(), 1u);
+  EXPECT_EQ(p2[0].rfind("flight:ball@", 0), 0u) << p2[0];
+  EXPECT_TRUE(flightRows(BoundLevel::kPath).empty()) << "P3 has gravity slice by slice";
+
+  const BoundResult r = solveBound(scene, sk, BoundLevel::kSequence, testOptions());
+  ASSERT_TRUE(r.feasible) << r.briefReport();
+  const int b = scene.index("ball");
+  const int s = r.switchSlices[2];
+  ASSERT_EQ(r.slices[s - 2].modes[b], "free");
+  ASSERT_EQ(r.slices[s + 1].modes[b], "free");
+  const Eigen::Vector3d g(0, 0, -9.81);
+  auto p = [&](int t) { return r.slices[t].poses[b].pos; };
+  auto T = [&](int t) { return r.slices[t].time - r.slices[t - 1].time; };
+  const Eigen::Vector3d end = (p(s - 1) - p(s - 2)) / T(s - 1) + 0.5 * g * T(s - 1);
+  const Eigen::Vector3d start = (p(s + 1) - p(s)) / T(s + 1) - 0.5 * g * T(s + 1);
+  EXPECT_GT(end.norm(), 1.0) << "the ball flies";
+  EXPECT_LT((end - start).norm(), 1e-3) << "end " << end.transpose() << " start " << start.transpose();
+  EXPECT_LT((p(s) - p(s - 1)).norm(), 1e-6) << "the switch is one instant";
+}
+
 /// testOptions() without P2's throw swing: the P2 and P3-start mechanisms below are pinned
 /// as they were measured, on the keyframes of a throw released from where the ball lay.
 PathOptions noSwing() {
