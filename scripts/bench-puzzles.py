@@ -153,8 +153,11 @@ def main():
             records.append(r)
             print(row(r), flush=True)
     if args.json:
-        with open(args.json, "w") as f:
+        # A temporary name, then the rename: an interrupted run leaves no half-written file.
+        tmp = args.json + ".tmp"
+        with open(tmp, "w") as f:
             json.dump({"settings": vars(args), "records": records}, f, indent=1)
+        os.replace(tmp, args.json)
         print(f"records written to {args.json}")
 
 

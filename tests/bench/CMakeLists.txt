@@ -40,6 +40,14 @@ if(TARGET corvid AND EXISTS ${CORVID_SOURCE_DIR}/problems/rss18/p4/problem.pddl)
   set_tests_properties(bench.real_lgp PROPERTIES TIMEOUT 300)
 endif()
 
+# scripts/bench-skeletons.py on two real skeletons of RSS'18 p4.
+if(TARGET corvid AND EXISTS ${CORVID_SOURCE_DIR}/problems/rss18/p4/problem.pddl)
+  add_test(NAME bench.skeletons
+           COMMAND ${CMAKE_COMMAND} -E env CORVID=$<TARGET_FILE:corvid>
+                   ${CORVID_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_skeletons.py)
+  set_tests_properties(bench.skeletons PROPERTIES TIMEOUT 300)
+endif()
+
 # A suite as a Slurm job array on a private single-node cluster (skipped, exit 77, when the
 # Slurm daemons are not installed or cannot start here).
 find_program(CORVID_SLURMCTLD slurmctld PATHS /usr/sbin)
