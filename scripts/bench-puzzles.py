@@ -123,12 +123,16 @@ def row(r):
             f"{r['cpu']:>7.1f} {r['nodes']:>6}  {lv}")
 
 
+def split_extra(argv):
+    """(own arguments, extra corvid solve options): the options after a lone `--`."""
+    if "--" not in argv:
+        return argv, []
+    i = argv.index("--")
+    return argv[:i], argv[i + 1:]
+
+
 def main():
-    argv = sys.argv[1:]
-    extra = []
-    if "--" in argv:
-        i = argv.index("--")
-        argv, extra = argv[:i], argv[i + 1:]
+    argv, extra = split_extra(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--corvid", default=os.path.join(ROOT, "build", "bin", "corvid"))

@@ -109,11 +109,7 @@ def compare(records, baseline_path):
 
 
 def main():
-    argv = sys.argv[1:]
-    extra = []
-    if "--" in argv:
-        i = argv.index("--")
-        argv, extra = argv[:i], argv[i + 1:]
+    argv, extra = bench_puzzles.split_extra(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--corvid", default=os.path.join(ROOT, "build", "bin", "corvid"))
     ap.add_argument("--list", default=os.path.join(HERE, "bench", "skeletons.tsv"))
