@@ -315,7 +315,10 @@ int run(int argc, char** argv) {
 #ifdef CORVID_LGP_HAVE_PATHOPT
   geometry::Scene scene = io::loadScene(scenePath);
   lgp::TranslateOptions to;
-  for (const auto& f : scene.frames()) to.sceneFrames.push_back(f.name);
+  for (const auto& f : scene.frames()) {
+    to.sceneFrames.push_back(f.name);
+    if (f.hasRole(geometry::kRoleGripper)) to.robotFrames.push_back(f.name);
+  }
   lgp::LgpTask lgpTask = lgp::translateLgpTask(domain, problem, ground, to);
 
   pathopt::PathOptions po;

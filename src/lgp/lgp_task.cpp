@@ -263,6 +263,7 @@ LgpTask translateLgpTask(const pddl::Domain& domain, const pddl::Problem& proble
       step.effects.push_back(std::move(eff));
     }
     out.steps.push_back(std::move(step));
+    for (const auto& r : options.robotFrames) related.erase(r);
     out.relatedFrames.emplace_back(related.begin(), related.end());
     out.stepCost.push_back(ground.hasActionCosts ? op.cost : options.stepCost);
   }

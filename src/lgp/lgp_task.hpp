@@ -21,8 +21,9 @@ struct LgpTask {
   /// names and the mode effects in PDDL order.
   std::vector<pathopt::SkeletonStep> steps;
   /// Per operator: the scene frames whose geometry the action changes or depends on (its
-  /// arguments and the rigid parts joined to them by partOf). Infeasibility of an action is
-  /// generalised within the subtree where none of these frames was touched since.
+  /// arguments and the rigid parts joined to them by partOf, without
+  /// TranslateOptions::robotFrames). Infeasibility of an action is generalised within the
+  /// subtree where none of these frames was touched since.
   std::vector<std::vector<std::string>> relatedFrames;
   /// Per operator: symbolic cost (action cost with :action-costs, else `stepCost`).
   std::vector<double> stepCost;
@@ -42,6 +43,11 @@ struct TranslateOptions {
   /// Scene frame names; PDDL objects map to them case-insensitively. Empty: no scene check,
   /// frames keep the PDDL spelling recovered from the files.
   std::vector<std::string> sceneFrames;
+  /// Scene frames that are the robot's own (its grippers): they are left out of
+  /// LgpTask::relatedFrames. The robot's reach does not change when a gripper grasps and
+  /// lets go of something else, so a P1 failure of "grasp gripperR redBall" holds in the
+  /// subtree where redBall is untouched, whatever gripperR did meanwhile.
+  std::vector<std::string> robotFrames;
 };
 
 /// Checks the domain's use of geometric predicates (arity of declarations and uses, none in

@@ -34,7 +34,10 @@ Loaded load(const std::string& dir) {
   Loaded l;
   l.scene = io::loadScene(root + "/scene.yaml");
   TranslateOptions o;
-  for (const auto& f : l.scene.frames()) o.sceneFrames.push_back(f.name);
+  for (const auto& f : l.scene.frames()) {
+    o.sceneFrames.push_back(f.name);
+    if (f.hasRole(geometry::kRoleGripper)) o.robotFrames.push_back(f.name);  // as corvid solve
+  }
   l.task = translateLgpTask(d, p, translators::groundTask(d, p), o);
   return l;
 }

@@ -119,6 +119,27 @@ TEST(Translate, ModeEffectsOfEveryOperator) {
   for (double c : t.stepCost) EXPECT_DOUBLE_EQ(c, 0.1);
 }
 
+TEST(Translate, TheRobotsGrippersAreOutsideTheInfeasibilityScope) {
+  // A P1 failure of "grasp gripperR redBall" (the ball out of the gripper's reach) holds
+  // wherever the ball is untouched: a grasp and release of the stick by the same gripper
+  // changes nothing the grasp depends on. Without robot frames the gripper counts.
+  pddl::Domain d = pddl::parseDomainFile(kDomain);
+  pddl::Problem p = pddl::parseProblemFile(problemPath(1), d);
+  const task::GroundTask g = translators::groundTask(d, p);
+  TranslateOptions o;
+  o.sceneFrames = kP1Frames;
+  const LgpTask plain = translateLgpTask(d, p, g, o);
+  o.robotFrames = {"gripperR", "gripperL"};
+  const LgpTask robot = translateLgpTask(d, p, g, o);
+  const int grasp = findOp(robot, "(grasp gripperr redball)");
+  const int handover = findOp(robot, "(handover gripperr stick gripperl)");
+  ASSERT_GE(grasp, 0);
+  ASSERT_GE(handover, 0);
+  EXPECT_EQ(robot.relatedFrames[grasp], std::vector<std::string>{"redBall"});
+  EXPECT_EQ(robot.relatedFrames[handover], (std::vector<std::string>{"stick", "stickTip"}));
+  EXPECT_EQ(plain.relatedFrames[grasp], (std::vector<std::string>{"gripperR", "redBall"}));
+}
+
 TEST(Translate, SymbolicStateHasNoGeometricLiterals) {
   LgpTask t = load(1, kP1Frames);
   for (const auto& op : t.symbolic.operators)
