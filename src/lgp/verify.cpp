@@ -545,11 +545,13 @@ std::vector<CheckResult> verifyTrajectory(const Trajectory& t, const VerifyToler
       const Vector3d z = supportNormal(support, s);
       along -= z * z.dot(along);
     }
+    // Projected onto that plane, a normal along the plane's normal (a striker on top of a
+    // sliding object) gives the object no velocity in it: all of its change is unexplained.
     const Vector3d& dvB = x.dvB;
     if (along.norm() > 1e-9 && dvB.norm() > 1e-9)
       update(direction, (dvB - dvB.norm() * along.normalized()).norm(), where);
     else
-      update(direction, 0.0, where);
+      update(direction, dvB.norm(), where);
   }
 
   // Interpenetration between frames that are not grippers (their frames are grasp centres)
