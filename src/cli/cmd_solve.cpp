@@ -118,7 +118,8 @@ int run(int argc, char** argv) {
   int poseRestarts = 0;
 #endif
   long long seed = 1;
-  bool quiet = false, boundPaths = false, noCollisions = false, noGeneralise = false, omplInit = false;
+  bool quiet = false, boundPaths = false, noCollisions = false, noGeneralise = false, omplInit = false,
+       noSwept = false;
   bool noGoalDistance = false, noExpandAll = false, onePassP2 = false;
   double p1Share = lgp::SearchOptions{}.p1Share;
   bool noLongCycleDamping = false, smoothPath = false, linearSwitchRule = false,
@@ -198,6 +199,9 @@ int run(int argc, char** argv) {
             "to DIR/P1.json, DIR/P2.json, DIR/P3.json (trajectory format; P1 and P2 are their "
             "keyframes, with \"times\"): what to look at when a skeleton fails");
   args.flag("no-collisions", &noCollisions, "no collision avoidance (as the original)");
+  args.flag("no-swept-collisions", &noSwept,
+            "P2 checks collisions at its keyframes only, not along the slides and flights between "
+            "them (PathOptions::sweptCollisions off; docs/pathopt.md)");
   args.flag("ompl-init", &omplInit,
             "start P3 from robot motions made collision-free with OMPL RRTConnect "
             "between the P2 keyframes (docs/pathopt.md)");
@@ -328,6 +332,7 @@ int run(int argc, char** argv) {
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});
   po.collisionAvoidance = !noCollisions;
+  po.sweptCollisions = !noSwept;
   po.omplInit = omplInit;
   po.analyticCurvature = curvature == "exact";
   po.solver.longCycleDamping = !noLongCycleDamping;

@@ -108,9 +108,10 @@ void ccdSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* vec) {
 
 void ccdCenter(const void* obj, ccd_vec3_t* center) {
   const auto* c = static_cast<const PlacedCore*>(obj);
-  center->v[0] = c->pos.x();
-  center->v[1] = c->pos.y();
-  center->v[2] = c->pos.z();
+  const Eigen::Vector3d m = c->pos + 0.5 * c->sweep;
+  center->v[0] = m.x();
+  center->v[1] = m.y();
+  center->v[2] = m.z();
 }
 
 /// Penetration of overlapping cores. libccd's EPA (MPR as fallback) gives a first depth D
@@ -210,6 +211,7 @@ void polishCylinderWitnesses(const PlacedCore& a, const PlacedCore& b, CoreDista
   if (a.shape->type != geometry::ShapeType::kCylinder &&
       b.shape->type != geometry::ShapeType::kCylinder)
     return;
+  if (!a.sweep.isZero() || !b.sweep.isZero()) return;  // closestOnCore knows no sweep
   Eigen::Vector3d pa = out.pointA, pb = out.pointB, q;
   double len = (pa - pb).norm();
   for (int k = 0; k < 64; ++k) {

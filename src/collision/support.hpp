@@ -26,9 +26,14 @@ struct PlacedCore {
   PlacedCore(const geometry::Shape& s, const Eigen::Matrix3d& R, const Eigen::Vector3d& p)
       : shape(&s), rot(R), pos(p) {}
 
-  /// World support point of the core in world direction `dir`.
+  /// A translation the core is swept along: the core placed at every point of the segment
+  /// from `pos` to `pos + sweep` (a convex set: the Minkowski sum of core and segment).
+  Eigen::Vector3d sweep = Eigen::Vector3d::Zero();
+
+  /// World support point of the (swept) core in world direction `dir`.
   Eigen::Vector3d support(const Eigen::Vector3d& dir) const {
-    return pos + rot * coreSupportLocal(*shape, rot.transpose() * dir);
+    const Eigen::Vector3d p = pos + rot * coreSupportLocal(*shape, rot.transpose() * dir);
+    return dir.dot(sweep) > 0 ? Eigen::Vector3d(p + sweep) : p;
   }
   /// Sweep radius.
   double radius() const { return shape->radius; }

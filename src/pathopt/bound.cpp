@@ -345,6 +345,25 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
   try {
     if (level != BoundLevel::kPath) {
       r = solveLevel(scene, skeleton, level, options, nullptr, nullptr, options.timeLimit);
+      if (level == BoundLevel::kSequence && r.feasible && options.sweptCollisions &&
+          options.collisionAvoidance) {
+        // P2 checks collisions at its keyframes only: at the solution, the bodies that
+        // slide or fly between them are swept against the others (PathOptions::
+        // sweptCollisions). Where a pair is violated, the solve goes on from there with
+        // those rows; otherwise the result stands as it is.
+        const Eigen::VectorXd xs = static_cast<const CoarseSolution*>(r.internal.get())->x;
+        PathProblem again(scene, skeleton, level, options, nullptr, nullptr, &xs);
+        if (!resultAt(again, xs, options).feasible) {
+          const double left =
+              options.timeLimit > 0 ? std::max(1e-3, options.timeLimit - elapsed()) : 0.0;
+          BoundResult ra = solveBuilt(again, xs, options, left);
+          ra.attempts = r.attempts;
+          ra.attempts.push_back(attemptLine("collisions along the slides and flights at the solution", ra));
+          ra.iterations += r.iterations;
+          ra.message += " (collisions along the slides and flights)";
+          r = std::move(ra);
+        }
+      }
     } else {
       auto path = [&](const PathOptions& o, const BoundResult* init) {
         PathProblem coarse(scene, skeleton, BoundLevel::kSequence, o);

@@ -351,6 +351,27 @@ class Above : public PathTerm {
   Eigen::Vector2d half_;
 };
 
+/// P2's clearance between keyframes (PathOptions::sweptCollisions): from window slot 0 to
+/// slot 1 (two keyframes of one phase) frame a moves by its own dynamics (a slide or a
+/// flight) and b rests or does so too, each translating with its rotation of slot 0. Over
+/// the part [tau0, tau1] of the interval, a's core sweeps, relative to b, the segment
+/// between its interpolated positions (plus `sag` upwards for a flight's arc, the same at
+/// both ends of a chord of it): the row is margin - distance(swept a, b) <= 0, exact in its
+/// Jacobian through the witness's place u on the segment.
+class SweptClearance : public PathTerm {
+ public:
+  /// sag[k]: the arc's height above the chord through the keyframes at tau_k, for a and b.
+  SweptClearance(PathContext& ctx, int s, int a, int b, double tau0, double tau1,
+                 const Eigen::Vector2d& sagA, const Eigen::Vector2d& sagB, double margin);
+ protected:
+  void compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) const override;
+ private:
+  int a_, b_;
+  double tau0_, tau1_, margin_;
+  Eigen::Vector2d sagA_, sagB_;
+};
+
 /// Moore-Wilhelms impulse exchange between striker X and struck Y (seed eqs. 3, 6).
 /// R = m_Y dv_Y; R + lambda c = 0 with c the contact normal (from Y to X) at the contact slice
 /// and lambda >= 0 an extra variable; m_X dv_X + R = 0 when the striker is dynamic. With Y

@@ -164,6 +164,60 @@ void ContactPatch::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd>
 namespace {
 }  // namespace
 
+SweptClearance::SweptClearance(PathContext& ctx, int s, int a, int b, double tau0, double tau1,
+                               const Eigen::Vector2d& sagA, const Eigen::Vector2d& sagB,
+                               double margin)
+    : PathTerm(pairName(ctx, s, a, b, "swept"), "collision", ctx, {s, s + 1}, 1), a_(a), b_(b),
+      tau0_(tau0), tau1_(tau1), margin_(margin), sagA_(sagA), sagB_(sagB) {
+  for (int k = 0; k < 2; ++k) {
+    declareFrame(k, a);
+    declareFrame(k, b);
+  }
+}
+
+void SweptClearance::compute(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> v,
+                             Eigen::Ref<Eigen::MatrixXd> J) const {
+  const auto& s0 = st(0, x);
+  const auto& s1 = st(1, x);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  auto at = [&](int f, double tau, double sag) {
+    return Eigen::Vector3d((1 - tau) * s0.position(f) + tau * s1.position(f) + sag * z);
+  };
+  const Eigen::Vector3d a0 = at(a_, tau0_, sagA_[0]), a1 = at(a_, tau1_, sagA_[1]);
+  const Eigen::Vector3d b0 = at(b_, tau0_, sagB_[0]), b1 = at(b_, tau1_, sagB_[1]);
+  const geometry::Shape& sa = s0.scene().frame(a_).shape;
+  const geometry::Shape& sb = s0.scene().frame(b_).shape;
+  collision::PlacedCore ca(sa, s0.rotation(a_), a0), cb(sb, s0.rotation(b_), b0);
+  const Eigen::Vector3d d = (a1 - a0) - (b1 - b0);
+  ca.sweep = d;
+  const collision::CoreDistance c = collision::coreDistance(ca, cb);
+  v[0] = margin_ - (c.distance - sa.radius - sb.radius);
+  // Where on the segment the witness lies: u from a's unswept support towards b.
+  const Eigen::Vector3d start = ca.pos + ca.rot * collision::coreSupportLocal(sa, ca.rot.transpose() * -c.normal);
+  const double dd = d.squaredNorm();
+  const double u = dd > 1e-18 ? std::clamp((c.pointA - start).dot(d) / dd, 0.0, 1.0) : 0.0;
+  const double tau = tau0_ + u * (tau1_ - tau0_);
+  // At that moment the bodies are at a(tau) and b(tau), and the witnesses (pointA - u d on
+  // a's unswept core, pointB on b, both carried by u (a1 - a0) and u (b1 - b0)) are points
+  // fixed on their bodies, whose world position is (1 - tau) p(s) + tau p(s + 1) + R(s) l.
+  auto point = [&](int f, const Eigen::Vector3d& w, const Eigen::Vector3d& placed, Eigen::MatrixXd& J0,
+                   Eigen::MatrixXd& J1) {
+    const Eigen::Vector3d w0 = w - placed + s0.position(f);
+    Eigen::MatrixXd P0, P1;
+    s0.jacobianWorldPoint(f, w0, J0);
+    s0.jacobianPosition(f, Eigen::Vector3d::Zero(), P0);
+    s1.jacobianPosition(f, Eigen::Vector3d::Zero(), P1);
+    J0 -= tau * P0;
+    J1 = tau * P1;
+  };
+  const Eigen::Vector3d aTau = a0 + u * (a1 - a0), bTau = b0 + u * (b1 - b0);
+  Eigen::MatrixXd JA0, JA1, JB0, JB1;
+  point(a_, c.pointA + u * (b1 - b0), aTau, JA0, JA1);
+  point(b_, c.pointB + u * (b1 - b0), bTau, JB0, JB1);
+  addBlock(J, 0, 0, -c.normal.transpose() * (JA0 - JB0));
+  addBlock(J, 0, 1, -c.normal.transpose() * (JA1 - JB1));
+}
+
 Distance::Distance(PathContext& ctx, int t, int a, int b, double sign, double offset,
                    std::string group)
     : PathTerm(pairName(ctx, t, a, b, group.c_str()), group, ctx, {t}, 1), a_(a), b_(b),

@@ -16,6 +16,7 @@ std::string PathOptions::validate() const {
   if (!(contactPatchTolerance > 0)) out << "contactPatchTolerance must be > 0. ";
   if (!(endOnPushCone > 0 && endOnPushCone <= M_PI / 2))
     out << "endOnPushCone must be in (0, pi/2] (is " << endOnPushCone << "). ";
+  if (!(sweptCollisionSlack >= 0)) out << "sweptCollisionSlack must be >= 0 (is " << sweptCollisionSlack << "). ";
   if (!(pushNormalCone >= 0 && pushNormalCone <= M_PI / 2))
     out << "pushNormalCone must be in [0, pi/2] (is " << pushNormalCone << "). ";
   if (!(accelerationWeight >= 0) || !(homingWeight >= 0) ||

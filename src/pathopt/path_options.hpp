@@ -63,6 +63,15 @@ struct PathOptions {
   // --- constraints ---------------------------------------------------------------------
   bool collisionAvoidance = true;  ///< signed distance >= collisionMargin for pairs not meant to touch
   double collisionMargin = 0.0;    ///< m
+  /// P2: a body that slides or flies between the two keyframes of a phase keeps clear of
+  /// the other bodies (not the robot's) along the whole slide or arc, not only at them.
+  /// The rows are added when a feasible P2 is checked at its solution, for the pairs that
+  /// come within collisionCandidateDistance there, and the solve goes on with them where
+  /// one is violated (solveBound; docs/pathopt.md, "Session 18").
+  bool sweptCollisions = true;
+  /// m: the swept rows let a body sink this far into another (the rows approximate an arc
+  /// by chords; `corvid verify` tolerates 1 cm of interpenetration).
+  double sweptCollisionSlack = 0.005;
   /// Pairs enter the program at a slice when their distance at the initial guess is below
   /// this (m): the broad phase's boxes propose them, the exact distance decides (until
   /// session 12 the boxes alone did, and 65 % of the rows of the grasp-place benchmark were

@@ -140,6 +140,7 @@ struct PathProblem::Impl {
   /// Also choose collision pairs at this point (PathProblem's collisionsAlsoAt), or null.
   const Eigen::VectorXd* collisionsAlsoAt = nullptr;
   void addCollisionPair(int t, const geometry::SceneState& st, int a, int b);
+  void addSweptCollisions();
   std::vector<int> effectSlices(const ConstraintEffect& c) const;
   std::optional<internal::ImpulseWindow> impulseWindow(const ConstraintEffect& c) const;
   /// With PathOptions::slideSpin, the support on which a body of impulse c spins in P3 (the
@@ -759,7 +760,9 @@ void PathProblem::Impl::addCollisionTerms() {
     std::set<std::pair<int, int>> pairs;
     for (auto [a, b] : bp.candidatePairs(near))
       if (wanted(st, a, b)) pairs.insert({a, b});
-    if (collisionsAlsoAt) {
+    if (collisionsAlsoAt && isP3()) {
+      // (P2's recheck at its solution adds the swept rows only: its keyframes' pairs near
+      // the solution, a wrist 5 mm into the table, are P3's to repair.)
       // A solution that left the guess's neighbourhood (a struck ball sliding elsewhere)
       // meets pairs the guess did not have near.
       const auto& at = ctx->state(t, *collisionsAlsoAt);
@@ -770,6 +773,88 @@ void PathProblem::Impl::addCollisionTerms() {
     }
     const auto& st0 = ctx->state(t, x0);
     for (auto [a, b] : pairs) addCollisionPair(t, st0, a, b);
+  }
+}
+
+void PathProblem::Impl::addSweptCollisions() {
+  // P2's keyframes of a phase are its two ends; a body that slides or flies between them
+  // (a struck ball, a thrown stick) was checked only there and could pass through whatever
+  // lies on its way (RSS'18 p6: the ball slid through the long hook's shaft, and P3 could
+  // not undo that). Its motion between them is a straight slide or a ballistic arc (four
+  // chords), swept against every other body that is not the robot's.
+  // The rows are chosen at a solution (collisionsAlsoAt: solveBound's recheck of a feasible
+  // P2), those whose swept distance there is below collisionCandidateDistance: rows far
+  // from active would still move the interior point's iterates.
+  if (layout.level != BoundLevel::kSequence || !options.collisionAvoidance ||
+      !options.sweptCollisions || !collisionsAlsoAt)
+    return;
+  const std::set<int> robot(model.robotQ.begin(), model.robotQ.end());
+  const int K = model.numSteps;
+  for (int j = 0; j < K; ++j) {
+    const int s = layout.switchSlice[j];
+    if (s < 0 || s + 1 >= layout.numSlices || layout.epoch[s + 1] != layout.epoch[s]) continue;
+    const auto& cfg = ctx->config(s);
+    auto robotMoved = [&](int f) {
+      for (int d : cfg.dofsOf(f))
+        if (robot.count(d)) return true;
+      return false;
+    };
+    // 0: at rest (held by nothing the robot moves), 1: slides, 2: flies; -1: other.
+    auto motion = [&](int f) {
+      if (robotMoved(f)) return -1;
+      const int root = cfg.bodyRoot(f);
+      const FrameMode& m0 = mode(s, root);
+      const FrameMode& m1 = mode(s + 1, root);
+      if (m0.kind != m1.kind || m0.generation != m1.generation) return -1;
+      if (m0.kind == ModeKind::kStable) return 0;
+      if (m0.kind == ModeKind::kSlide) return 1;
+      if (m0.kind == ModeKind::kFree) return 2;
+      return -1;
+    };
+    // Pairs meant to touch in this phase or at its ends: the frames of this action and of
+    // the next, and each frame and its parent before, during and after the phase (a slide's
+    // support, what a struck object rested on, where it lands next).
+    std::set<std::pair<int, int>> exempt;
+    auto mark = [&](int a, int b) {
+      const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
+      exempt.insert({std::min(ra, rb), std::max(ra, rb)});
+    };
+    for (int k = j; k <= j + 1 && k < K; ++k)
+      for (const auto& c : model.constraints[k])
+        for (size_t i = 1; i < c.frames.size(); ++i) mark(c.frames[0], c.frames[i]);
+    for (int k = j; k <= j + 2 && k <= K; ++k)
+      for (int f = 0; f < cfg.numFrames(); ++f)
+        if (model.modes[k][f].parent >= 0) mark(f, model.modes[k][f].parent);
+    const double T = layout.time[s + 1] - layout.time[s];
+    for (int a = 0; a < cfg.numFrames(); ++a) {
+      const int ma = motion(a);
+      if (ma < 1 || !cfg.frame(a).shape.hasGeometry()) continue;
+      for (int b = 0; b < cfg.numFrames(); ++b) {
+        if (b == a || !cfg.frame(b).shape.hasGeometry() || !cfg.collisionPairActive(a, b)) continue;
+        const int mb = motion(b);
+        if (mb < 0 || (mb >= 1 && b < a)) continue;  // a moving pair once
+        const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
+        if (exempt.count({std::min(ra, rb), std::max(ra, rb)})) continue;
+        // Both fly: their arcs sag alike, the relative motion is straight.
+        const bool arc = (ma == 2) != (mb == 2);
+        const int chords = arc ? 4 : 1;
+        auto sag = [&](bool flies, double tau) {
+          return flies ? 0.5 * options.gravity * tau * (1 - tau) * T * T : 0.0;
+        };
+        for (int k = 0; k < chords; ++k) {
+          const double t0 = double(k) / chords, t1 = double(k + 1) / chords;
+          auto row = std::make_shared<internal::SweptClearance>(
+              *ctx, s, a, b, t0, t1, Eigen::Vector2d(sag(ma == 2, t0), sag(ma == 2, t1)),
+              Eigen::Vector2d(sag(mb == 2, t0), sag(mb == 2, t1)),
+              options.collisionMargin - options.sweptCollisionSlack);
+          Eigen::VectorXd v(1);
+          Eigen::MatrixXd J(1, row->variables().size());
+          row->evaluate(*collisionsAlsoAt, v, J);
+          if (options.collisionMargin - v[0] < options.collisionCandidateDistance)
+            add(row, TermKind::kInequality, false);
+        }
+      }
+    }
   }
 }
 
@@ -850,6 +935,7 @@ void PathProblem::Impl::build(const PathProblem* coarse, const Eigen::VectorXd* 
   addThrowSwings();
   addEffectTerms();
   addCollisionTerms();
+  addSweptCollisions();
 }
 
 PathProblem::PathProblem(const geometry::Scene& scene, const Skeleton& skeleton, BoundLevel level,

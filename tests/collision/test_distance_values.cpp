@@ -249,6 +249,42 @@ TEST(DistanceValues, PointDistanceMatchesTheSphereQueryForEveryShape) {
   EXPECT_GT(outside, 500);
 }
 
+// A core swept along a segment (PlacedCore::sweep) is the union of the core at every point
+// of it: its distance to another core is the smallest over those placements (sampled
+// finely here: while apart, the swept distance may only be a little below the samples'
+// minimum).
+TEST(DistanceValues, ASweptCoreIsNearestWhereItsSegmentComesClosest) {
+  std::mt19937 rng(5);
+  const Shape box = Shape::ssBox(Eigen::Vector3d(0.3, 0.1, 0.05), 0.01);
+  const Shape ball = Shape::sphere(0.03);
+  const Shape bar = Shape::ssBox(Eigen::Vector3d(0.2, 0.04, 0.04), 0.01);
+  int separated = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Shape& moving = i % 2 ? ball : bar;
+    const Pose Xb(randomVec(rng, 0.1), randomQuat(rng));
+    const Eigen::Quaterniond R = randomQuat(rng);
+    const Eigen::Vector3d p0 = randomVec(rng, 0.6), d = randomVec(rng, 0.8);
+    PlacedCore a(moving, R.toRotationMatrix(), p0), b(box, Xb);
+    a.sweep = d;
+    const CoreDistance swept = coreDistance(a, b);
+    double sampled = 1e9;
+    for (int k = 0; k <= 2000; ++k) {
+      PlacedCore at(moving, R.toRotationMatrix(), p0 + (k / 2000.0) * d);
+      sampled = std::min(sampled, coreDistance(at, b).distance);
+    }
+    EXPECT_LE(swept.distance, sampled + 1e-9) << i;
+    if (sampled > 0) {
+      EXPECT_GT(swept.distance, sampled - 1e-3 * d.norm() - 1e-9) << i;
+      EXPECT_LT((swept.pointA - swept.pointB - swept.distance * swept.normal).norm(), 1e-9);
+      ++separated;
+    } else {
+      // Overlapping: the union reaches at least as deep as its deepest placement.
+      EXPECT_LT(swept.distance, 0.0) << i;
+    }
+  }
+  EXPECT_GT(separated, 50);
+}
+
 TEST(DistanceValues, DegenerateInputsGiveFiniteResults) {
   // Coincident sphere centres: cores (points) coincide, depth = both radii.
   DistanceResult r = shapeDistance(Shape::sphere(0.1), Pose(), Shape::sphere(0.05), Pose());

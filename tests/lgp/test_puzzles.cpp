@@ -166,6 +166,32 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
   EXPECT_GT(iterations[1], 2 * o.poseMaxIterations);
 }
 
+// RSS'18 p6: the short hook thrown at the ball, which then slides to the left gripper. Its
+// P2 had the ball slide straight through the long hook's shaft, which lies between them:
+// P2's keyframes are at the hit and at the grasp, clear of the hook. Swept along the slide,
+// the ball meets the shaft, and P2 is infeasible (the search's P3s of this family all
+// failed).
+TEST(PathoptEvaluator, P2SweepsASlidingBallAgainstTheHookInItsWay) {
+  Loaded l = load("rss18/p6");
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick2) (throw gripperR stick2) "
+                                       "(hitSlide stick2 redBall table) (grasp gripperL redBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  BoundJob job;
+  job.skeleton = &sk;
+  job.level = pathopt::BoundLevel::kSequence;
+  job.seed = 1;
+  for (bool swept : {false, true}) {
+    pathopt::PathOptions o = generousLimits();
+    o.sweptCollisions = swept;
+    BoundOutcome r = PathoptEvaluator(l.scene, l.task, o).makeWorker()->evaluate(job);
+    EXPECT_EQ(r.feasible, !swept) << r.status;
+    if (swept) {
+      EXPECT_NE(r.status.find("swept:redBall,stick@"), std::string::npos) << r.status;
+    }
+  }
+}
+
 // The traces of a bound: one per solver run (the plain start, two restarts, the curvature
 // fallback), each from its start point, together as many iterations as the outcome reports.
 TEST(PathoptEvaluator, TracesEverySolverRunOfATracedLevelOnly) {

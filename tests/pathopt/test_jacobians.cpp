@@ -103,6 +103,42 @@ TEST_P(EveryFeature, MatchesFiniteDifferencesOnEveryLevel) {
 
 INSTANTIATE_TEST_SUITE_P(Skeletons, EveryFeature, ::testing::Range(0, static_cast<int>(cases().size())));
 
+// P2's swept clearance rows (chosen at a point; here every pair, with a candidate distance
+// of 10 m): a thrown ball's arc against the resting ball, the struck ball's flight against
+// the thrown one; a sliding bar and its tip against the resting balls and the block. The
+// struck balls of hitSlideLand and hitFlyLand meet only what they are meant to touch (their
+// goal, the table), exempt.
+TEST(Features, SweptClearanceMatchesFiniteDifferences) {
+  PathOptions o;
+  o.sweptCollisions = true;
+  o.collisionCandidateDistance = 10;
+  o.throwSwingWeight = 10.0;
+  int rows = 0;
+  for (const char* name : {"hitSlideLand", "hitFlyLand", "throwFlyAcross", "hookSpins"}) {
+    Case c;
+    for (const Case& k : cases())
+      if (std::string(k.name) == name) c = k;
+    const Scene scene = armScene(c.spec);
+    o.slideSpin = c.slideSpin;
+    const PathProblem plain(scene, c.skeleton, BoundLevel::kSequence, o);
+    for (unsigned seed : {11u, 12u}) {
+      const Eigen::VectorXd x = jitter(plain.initialGuess(), 0.05, seed);
+      PathProblem pp(scene, c.skeleton, BoundLevel::kSequence, o, nullptr, nullptr, &x);
+      int here = 0;
+      for (const auto& t : pp.problem().terms()) here += t.term->name().rfind("swept:", 0) == 0;
+      EXPECT_EQ(here > 0, std::string(name) == "throwFlyAcross" || std::string(name) == "hookSpins")
+          << name << ": " << here;
+      rows += here;
+      checkEveryTerm(pp, jitter(x, 0.05, seed + 10), std::string(name) + " swept");
+    }
+    // Without a point to choose them at, P2 has none (its first solve).
+    int none = 0;
+    for (const auto& t : plain.problem().terms()) none += t.term->name().rfind("swept:", 0) == 0;
+    EXPECT_EQ(none, 0) << name;
+  }
+  EXPECT_GT(rows, 8);
+}
+
 TEST(Features, EveryPredicateAppearsInTheCheckedPrograms) {
   std::set<std::string> groups;
   PathOptions o;
