@@ -166,6 +166,26 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
   EXPECT_GT(iterations[1], 2 * o.poseMaxIterations);
 }
 
+// RSS'18 p6 solved (session 18): the short hook is thrown, knocks the long hook aside (it
+// slides off) and flies on into the ball, which slides to the left gripper. At 30 slices per
+// phase its P3 is feasible (cost 207, 1.5 s) and verified; at the default 20 it stalls near
+// feasibility (the throw's release and the flight, 0.03). The search finds it with
+// --steps-per-phase 30 (docs/lgp.md).
+TEST(PathoptEvaluator, P6ThrowsTheShortHookThroughTheLongHookIntoTheBall) {
+  Loaded l = load("rss18/p6");
+  pathopt::PathOptions o = generousLimits();
+  o.slicesPerPhase = 30;
+  PathoptEvaluator ev(l.scene, l.task, o);
+  const std::string skeleton =
+      "(grasp gripperR stick2) (throw gripperR stick2) (hitSlide stickTip2 stick table) "
+      "(hitSlide stick2 redBall table) (grasp gripperL redBall)";
+  SearchResult r = evaluateSkeleton(l.task, ev, parseSkeleton(l.task, skeleton), 1, 600);
+  ASSERT_EQ(r.solutions.size(), 1u);
+  ASSERT_TRUE(r.solutions[0].trajectory);
+  expectVerified(*r.solutions[0].trajectory, "rss18/p6");
+  EXPECT_LT(r.solutions[0].cost, 400);
+}
+
 // RSS'18 p6: the short hook thrown at the ball, which then slides to the left gripper. Its
 // P2 had the ball slide straight through the long hook's shaft, which lies between them:
 // P2's keyframes are at the hit and at the grasp, clear of the hook. Swept along the slide,
