@@ -109,6 +109,8 @@ int run(int argc, char** argv) {
   double levelLimit[3] = {2, 5, 20};
   int solutions = 12, threads = 0, stepsPerPhase = 20, maxDepth = 6, lookahead = 1;
   int coarsePath = pathopt::PathOptions().coarsePathSlices;
+  int finerPath = pathopt::PathOptions().finerPathSlices;
+  double finerViolation = pathopt::PathOptions().finerPathViolation;
   double throwSwing = pathopt::PathOptions().throwSwingWeight;
   int progressIterations = pathopt::PathOptions().solver.progressIterations;
   int keptPatience = pathopt::PathOptions().solver.keptPatience;
@@ -149,6 +151,13 @@ int run(int argc, char** argv) {
               "P3 first solved with this many slices per phase, the full path started from it "
               "when feasible (0 = off; docs/pathopt.md)",
               0, 1000);
+  args.option("finer-path", &finerPath,
+              "a P3 that ends infeasible below --finer-path-violation is solved once more from "
+              "its P2 at this many slices per phase (0 = never; docs/pathopt.md)",
+              0, 1000);
+  args.option("finer-path-violation", &finerViolation,
+              "total constraint violation below which a failed P3 gets the --finer-path solve",
+              0, 1e9);
   args.option("throw-swing", &throwSwing,
               "P2 weight of the throw-swing cost: a throw's release keyframe half its velocity "
               "times the phase ahead of the phase's start (0 = off; docs/pathopt.md)",
@@ -328,6 +337,8 @@ int run(int argc, char** argv) {
   pathopt::PathOptions po;
   po.slicesPerPhase = stepsPerPhase;
   po.coarsePathSlices = coarsePath;
+  po.finerPathSlices = finerPath;
+  po.finerPathViolation = finerViolation;
   po.throwSwingWeight = throwSwing;
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});

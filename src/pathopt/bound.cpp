@@ -412,9 +412,9 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           }
         };
         // The full path from `from` (P2, or a coarser P3) and its point fromX.
-        auto full = [&](const PathProblem& from, const Eigen::VectorXd& fromX) {
-          BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, o, &from, &fromX, left());
-          recheck(rp, o, from, fromX);
+        auto full = [&](const PathOptions& op, const PathProblem& from, const Eigen::VectorXd& fromX) {
+          BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, op, &from, &fromX, left());
+          recheck(rp, op, from, fromX);
           // The two wind-ups of a held striker win on different skeletons at about even
           // odds: a P3 that failed at the exchange (its worst row the impulse, the
           // restitution bound or the touch) gets the other one. Failures elsewhere (a
@@ -423,10 +423,10 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           const bool atTheExchange = worst.rfind("impulse:", 0) == 0 ||
                                      worst.rfind("restitution:", 0) == 0 ||
                                      worst.rfind("touch:", 0) == 0;
-          if (!rp.feasible && atTheExchange && o.hitWindUp && o.hitWindUpRetry &&
-              coarse.hasHeldStrikes() && (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
-            PathOptions other = o;
-            other.hitWindUpAtOrigin = !o.hitWindUpAtOrigin;
+          if (!rp.feasible && atTheExchange && op.hitWindUp && op.hitWindUpRetry &&
+              coarse.hasHeldStrikes() && (op.timeLimit <= 0 || elapsed() < op.timeLimit)) {
+            PathOptions other = op;
+            other.hitWindUpAtOrigin = !op.hitWindUpAtOrigin;
             BoundResult r2 = solveLevel(scene, skeleton, BoundLevel::kPath, other, &from, &fromX, left());
             recheck(r2, other, from, fromX);
             std::vector<std::string> attempts = rp.attempts;
@@ -459,7 +459,7 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           extra += rc.iterations;
           if (rc.feasible) {
             const Eigen::VectorXd xp = static_cast<const CoarseSolution*>(rc.internal.get())->x;
-            BoundResult rp = full(coarsePath, xp);
+            BoundResult rp = full(o, coarsePath, xp);
             rp.iterations += extra;
             if (rp.feasible) {
               rp.message += " (from a path of " + std::to_string(oc.slicesPerPhase) + " slices per phase)";
@@ -473,9 +473,28 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
                    boundStatusName(rc.status) + ")";
           }
         }
-        BoundResult rp = full(coarse, xc);
+        BoundResult rp = full(o, coarse, xc);
         rp.iterations += extra;
         rp.message += note;
+        // A P3 that ended near feasibility gets one more solve at a finer time step from the
+        // same P2 (RSS'18 p6's throw through the long hook into the ball: 0.09 at 20 slices
+        // per phase, feasible at 30; docs/pathopt.md, "Session 18").
+        if (!rp.feasible && o.finerPathSlices > o.slicesPerPhase &&
+            rp.equalityViolation + rp.inequalityViolation < o.finerPathViolation &&
+            (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
+          PathOptions of = o;
+          of.slicesPerPhase = o.finerPathSlices;
+          BoundResult rf = full(of, coarse, xc);
+          std::vector<std::string> attempts = rp.attempts;
+          attempts.push_back(attemptLine(std::to_string(of.slicesPerPhase) + " slices per phase", rf));
+          const int iterations = rp.iterations + rf.iterations;
+          if (rf.feasible) {
+            rf.message += " (at " + std::to_string(of.slicesPerPhase) + " slices per phase)";
+            rp = std::move(rf);
+          }
+          rp.attempts = std::move(attempts);
+          rp.iterations = iterations;
+        }
         return rp;
       };
       r = path(options, initialisation);

@@ -15,6 +15,13 @@ struct PathOptions {
   /// P3 slices per phase (one action per phase). Action j switches at slice S(j+1)-1; the
   /// path ends S/2 slices (at least 2) after the last switch.
   int slicesPerPhase = 20;
+  /// A P3 that ends infeasible with a total violation below finerPathViolation is solved
+  /// once more from the same P2 at this many slices per phase (0 or not above
+  /// slicesPerPhase: never); when that one is feasible, the result has its slice count.
+  /// 30 (session 18): RSS'18 p6's only P3-feasible plan is found this way, and p3's held
+  /// stick hitSlides; skeleton benchmark +2 of 64 at 1.06x the P3 seconds.
+  int finerPathSlices = 30;
+  double finerPathViolation = 0.2;
   /// Physical duration of one phase in seconds; dt = phaseDuration / slicesPerPhase.
   double phaseDuration = 0.5;
   /// P2/P1: time between the slice just before and just after a switch, as a fraction of a

@@ -167,14 +167,15 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
 }
 
 // RSS'18 p6 solved (session 18): the short hook is thrown, knocks the long hook aside (it
-// slides off) and flies on into the ball, which slides to the left gripper. At 30 slices per
-// phase its P3 is feasible (cost 207, 1.5 s) and verified; at the default 20 it stalls near
-// feasibility (the throw's release and the flight, 0.03). The search finds it with
-// --steps-per-phase 30 (docs/lgp.md).
+// slides off) and flies on into the ball, which slides to the left gripper. At the default
+// 20 slices per phase its P3 stalls near feasibility (violation 0.09: the throw's release
+// and the flight); the solve at PathOptions::finerPathSlices (30) from the same P2 is
+// feasible (cost 207) and verified.
 TEST(PathoptEvaluator, P6ThrowsTheShortHookThroughTheLongHookIntoTheBall) {
   Loaded l = load("rss18/p6");
-  pathopt::PathOptions o = generousLimits();
-  o.slicesPerPhase = 30;
+  const pathopt::PathOptions o = generousLimits();
+  ASSERT_EQ(o.slicesPerPhase, 20);
+  ASSERT_EQ(o.finerPathSlices, 30);
   PathoptEvaluator ev(l.scene, l.task, o);
   const std::string skeleton =
       "(grasp gripperR stick2) (throw gripperR stick2) (hitSlide stickTip2 stick table) "
@@ -184,6 +185,11 @@ TEST(PathoptEvaluator, P6ThrowsTheShortHookThroughTheLongHookIntoTheBall) {
   ASSERT_TRUE(r.solutions[0].trajectory);
   expectVerified(*r.solutions[0].trajectory, "rss18/p6");
   EXPECT_LT(r.solutions[0].cost, 400);
+  EXPECT_EQ(r.solutions[0].trajectory->slices, 5 * 30 + 15);
+  bool finer = false;
+  for (const auto& rec : r.records)
+    finer = finer || (rec.level == 3 && rec.status.find("(at 30 slices per phase)") != std::string::npos);
+  EXPECT_TRUE(finer);
 }
 
 // RSS'18 p6: the short hook thrown at the ball, which then slides to the left gripper. Its

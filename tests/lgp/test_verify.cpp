@@ -279,16 +279,22 @@ TEST(Verify, ImpulseExchangeGainsNoEnergyAndPushesAlongTheNormal) {
   EXPECT_NEAR(find(checks, "impulse restitution").worst, 0.5, 1e-9);
 }
 
+/// strike() with a table under the ball, on which the ball slides after the hit.
+Trajectory slidingStrike(double vStick, double vBall, const std::string& strikerMode = "free") {
+  Trajectory t = strike(vStick, vBall, strikerMode);
+  TrajectoryFrame table{"table", "ssBox", {2, 2, 0.04, 0.01}, 0.01, 0, {}, "fixed", {}, {}};
+  for (int s = 0; s < t.slices; ++s) table.poses.push_back({0, 0, 0.95, 1, 0, 0, 0});
+  t.frames.push_back(table);
+  for (int s = 3; s < t.slices; ++s) t.frames[1].modes[s] = "slide:table";
+  return t;
+}
+
 // A held stick comes down onto a ball resting on the table, and the ball slides off at
 // 1 m/s: the normal is the table's, so in the table's plane the impulse has nothing to push
 // with. (Until session 18 the check skipped a normal without a component in the plane.)
 TEST(Verify, AStrikerOnTopOfASlidingObjectCannotPushItAlongTheTable) {
   // From behind, level with the ball (strike()'s geometry): along the normal.
-  Trajectory t = strike(0.0, 1.0, "stable:gripperR");
-  TrajectoryFrame table{"table", "ssBox", {2, 2, 0.04, 0.01}, 0.01, 0, {}, "fixed", {}, {}};
-  for (int s = 0; s < t.slices; ++s) table.poses.push_back({0, 0, 0.95, 1, 0, 0, 0});
-  t.frames.push_back(table);
-  for (int s = 3; s < t.slices; ++s) t.frames[1].modes[s] = "slide:table";
+  Trajectory t = slidingStrike(0.0, 1.0, "stable:gripperR");
   auto checks = verifyTrajectory(t, VerifyTolerances{});
   EXPECT_EQ(find(checks, "impulse direction").count, 1);
   EXPECT_LT(find(checks, "impulse direction").worst, 1e-9);
@@ -303,11 +309,7 @@ TEST(Verify, AStrikerOnTopOfASlidingObjectCannotPushItAlongTheTable) {
 TEST(Verify, AFlyingStrikerOfASlidingObjectReboundsOnlyByItsShareOfTheImpulse) {
   // The ball slides on the table after the hit: momentum balances in the table plane, and
   // across it the flying stick changes by lambda n.z / m, zero for this horizontal normal.
-  Trajectory t = strike(1.0 / 3, 4.0 / 3);
-  TrajectoryFrame table{"table", "ssBox", {2, 2, 0.04, 0.01}, 0.01, 0, {}, "fixed", {}, {}};
-  for (int s = 0; s < t.slices; ++s) table.poses.push_back({0, 0, 0.95, 1, 0, 0, 0});
-  t.frames.push_back(table);
-  for (int s = 3; s < t.slices; ++s) t.frames[1].modes[s] = "slide:table";
+  Trajectory t = slidingStrike(1.0 / 3, 4.0 / 3);
   auto checks = verifyTrajectory(t, VerifyTolerances{});
   EXPECT_EQ(find(checks, "impulse momentum").count, 1);
   EXPECT_LT(find(checks, "impulse momentum").worst, 1e-9);
