@@ -411,38 +411,78 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
             rp = std::move(ra);
           }
         };
-        // The full path from `from` (P2, or a coarser P3) and its point fromX.
-        auto full = [&](const PathOptions& op, const PathProblem& from, const Eigen::VectorXd& fromX) {
+        // One solve of the full path from `from` (P2, or a coarser P3) and its point fromX,
+        // with the collision recheck.
+        auto once = [&](const PathOptions& op, const PathProblem& from, const Eigen::VectorXd& fromX) {
           BoundResult rp = solveLevel(scene, skeleton, BoundLevel::kPath, op, &from, &fromX, left());
           recheck(rp, op, from, fromX);
-          // The two wind-ups of a held striker win on different skeletons at about even
-          // odds: a P3 that failed at the exchange (its worst row the impulse, the
-          // restitution bound or the touch) gets the other one. Failures elsewhere (a
-          // flight's gravity, a later grasp) were never repaired by it (docs/pathopt.md).
-          const std::string worst = rp.worstTerms.empty() ? "" : rp.worstTerms.front().first;
-          const bool atTheExchange = worst.rfind("impulse:", 0) == 0 ||
-                                     worst.rfind("restitution:", 0) == 0 ||
-                                     worst.rfind("touch:", 0) == 0;
-          if (!rp.feasible && atTheExchange && op.hitWindUp && op.hitWindUpRetry &&
-              coarse.hasHeldStrikes() && (op.timeLimit <= 0 || elapsed() < op.timeLimit)) {
-            PathOptions other = op;
-            other.hitWindUpAtOrigin = !op.hitWindUpAtOrigin;
-            BoundResult r2 = solveLevel(scene, skeleton, BoundLevel::kPath, other, &from, &fromX, left());
-            recheck(r2, other, from, fromX);
-            std::vector<std::string> attempts = rp.attempts;
-            attempts.push_back(attemptLine(std::string("the striker's ") +
-                                               (other.hitWindUpAtOrigin ? "origin" : "contact point") +
-                                               " wound up instead",
-                                           r2));
-            const int iterations = rp.iterations + r2.iterations;
-            if (r2.feasible) {
-              r2.message += std::string(" (the striker's ") +
-                            (other.hitWindUpAtOrigin ? "origin" : "contact point") + " wound up)";
-              rp = std::move(r2);
+          return rp;
+        };
+        auto inTime = [&](const PathOptions& op) { return op.timeLimit <= 0 || elapsed() < op.timeLimit; };
+        // The full path with its retries. After a failed plain start, in this order:
+        // - a near miss (total violation below finerPathViolation) is solved once more at
+        //   finerPathSlices per phase from the same P2 (RSS'18 p6's throw through the long
+        //   hook into the ball: 0.09 at 20 slices per phase, feasible at 30; docs/pathopt.md,
+        //   "Session 18");
+        // - a failure at the exchange (its worst row the impulse, the restitution bound or
+        //   the touch) gets the held striker's other wind-up: the two win on different
+        //   skeletons at about even odds, and failures elsewhere (a flight's gravity, a later
+        //   grasp) were never repaired by it; a near miss gets it at the finer step too.
+        // The finer plain solve comes before the other wind-up: it is the cheaper way out
+        // (RSS'18 p3's first plan: 25 iterations at 30 slices against 99 of a failed wind-up;
+        // docs/pathopt.md, "Session 19"). The result keeps the plain start's numbers unless a
+        // retry succeeds.
+        auto full = [&](const PathOptions& op, const PathProblem& from, const Eigen::VectorXd& fromX,
+                        bool finer) {
+          BoundResult rp = once(op, from, fromX);
+          if (rp.feasible) return rp;
+          auto windUp = [&](const BoundResult& x) {
+            const std::string worst = x.worstTerms.empty() ? "" : x.worstTerms.front().first;
+            const bool atTheExchange = worst.rfind("impulse:", 0) == 0 ||
+                                       worst.rfind("restitution:", 0) == 0 ||
+                                       worst.rfind("touch:", 0) == 0;
+            return atTheExchange && op.hitWindUp && op.hitWindUpRetry && coarse.hasHeldStrikes();
+          };
+          const bool nearMiss = finer && op.finerPathSlices > op.slicesPerPhase &&
+                                rp.equalityViolation + rp.inequalityViolation < op.finerPathViolation;
+          PathOptions fine = op;
+          fine.slicesPerPhase = op.finerPathSlices;
+          PathOptions other = op;
+          other.hitWindUpAtOrigin = !op.hitWindUpAtOrigin;
+          PathOptions fineOther = other;
+          fineOther.slicesPerPhase = fine.slicesPerPhase;
+          const std::string wound = std::string("the striker's ") +
+                                    (other.hitWindUpAtOrigin ? "origin" : "contact point") + " wound up";
+          const std::string slices = std::to_string(fine.slicesPerPhase) + " slices per phase";
+          std::vector<std::string> attempts = rp.attempts;
+          int iterations = rp.iterations;
+          // One retry: true (and rp the retry's result) where it succeeds.
+          auto retry = [&](const PathOptions& ro, const std::string& attempt, const std::string& note,
+                           BoundResult* out) {
+            if (!inTime(op)) return false;
+            BoundResult r2 = once(ro, from, fromX);
+            attempts.push_back(attemptLine(attempt, r2));
+            iterations += r2.iterations;
+            if (!r2.feasible) {
+              if (out) *out = std::move(r2);
+              return false;
             }
-            rp.attempts = std::move(attempts);
-            rp.iterations = iterations;
-          }
+            r2.message += " (" + note + ")";
+            r2.attempts = std::move(attempts);
+            r2.iterations = iterations;
+            rp = std::move(r2);
+            return true;
+          };
+          // The finer step's own wind-up retry follows from how the finer solve failed.
+          BoundResult rf;
+          if (nearMiss && retry(fine, slices, "at " + slices, &rf)) return rp;
+          const bool fineFailed = nearMiss && rf.level == BoundLevel::kPath;
+          if (windUp(rp) && retry(other, wound + " instead", wound, nullptr)) return rp;
+          if (fineFailed && windUp(rf) &&
+              retry(fineOther, wound + " instead, " + slices, wound + ", at " + slices, nullptr))
+            return rp;
+          rp.attempts = std::move(attempts);
+          rp.iterations = iterations;
           return rp;
         };
         int extra = coarseIterations;
@@ -459,7 +499,7 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
           extra += rc.iterations;
           if (rc.feasible) {
             const Eigen::VectorXd xp = static_cast<const CoarseSolution*>(rc.internal.get())->x;
-            BoundResult rp = full(o, coarsePath, xp);
+            BoundResult rp = full(o, coarsePath, xp, false);
             rp.iterations += extra;
             if (rp.feasible) {
               rp.message += " (from a path of " + std::to_string(oc.slicesPerPhase) + " slices per phase)";
@@ -473,28 +513,9 @@ BoundResult solveBound(const geometry::Scene& scene, const Skeleton& skeleton, B
                    boundStatusName(rc.status) + ")";
           }
         }
-        BoundResult rp = full(o, coarse, xc);
+        BoundResult rp = full(o, coarse, xc, true);
         rp.iterations += extra;
         rp.message += note;
-        // A P3 that ended near feasibility gets one more solve at a finer time step from the
-        // same P2 (RSS'18 p6's throw through the long hook into the ball: 0.09 at 20 slices
-        // per phase, feasible at 30; docs/pathopt.md, "Session 18").
-        if (!rp.feasible && o.finerPathSlices > o.slicesPerPhase &&
-            rp.equalityViolation + rp.inequalityViolation < o.finerPathViolation &&
-            (o.timeLimit <= 0 || elapsed() < o.timeLimit)) {
-          PathOptions of = o;
-          of.slicesPerPhase = o.finerPathSlices;
-          BoundResult rf = full(of, coarse, xc);
-          std::vector<std::string> attempts = rp.attempts;
-          attempts.push_back(attemptLine(std::to_string(of.slicesPerPhase) + " slices per phase", rf));
-          const int iterations = rp.iterations + rf.iterations;
-          if (rf.feasible) {
-            rf.message += " (at " + std::to_string(of.slicesPerPhase) + " slices per phase)";
-            rp = std::move(rf);
-          }
-          rp.attempts = std::move(attempts);
-          rp.iterations = iterations;
-        }
         return rp;
       };
       r = path(options, initialisation);

@@ -192,6 +192,33 @@ TEST(PathoptEvaluator, P6ThrowsTheShortHookThroughTheLongHookIntoTheBall) {
   EXPECT_TRUE(finer);
 }
 
+// RSS'18 p3's first plan (session 19): the hook held in the right hand strikes the ball,
+// which slides to the left gripper. Its plain P3 stalls at the exchange (violation 0.09, the
+// impulse row), both a near miss and a failure at the exchange. The finer step is tried
+// first and succeeds; the other wind-up, tried first before, failed after 99 iterations.
+TEST(PathoptEvaluator, P3TriesANearMissAtTheFinerStepBeforeTheOtherWindUp) {
+  Loaded l = load("rss18/p3");
+  const pathopt::PathOptions o = generousLimits();
+  PathoptEvaluator ev(l.scene, l.task, o);
+  SearchResult r = evaluateSkeleton(
+      l.task, ev,
+      parseSkeleton(l.task, "(grasp gripperR stick1) (hitSlide stick1 redBall table) (grasp gripperL redBall)"),
+      1, 600);
+  ASSERT_EQ(r.solutions.size(), 1u);
+  ASSERT_TRUE(r.solutions[0].trajectory);
+  expectVerified(*r.solutions[0].trajectory, "rss18/p3");
+  EXPECT_EQ(r.solutions[0].trajectory->slices, 3 * 30 + 15);
+  const BoundRecord* p3 = nullptr;
+  for (const auto& rec : r.records)
+    if (rec.level == 3) p3 = &rec;
+  ASSERT_NE(p3, nullptr);
+  ASSERT_EQ(p3->attempts.size(), 2u);
+  EXPECT_EQ(p3->attempts[0].rfind("plain start: infeasible", 0), 0u) << p3->attempts[0];
+  EXPECT_NE(p3->attempts[0].find("worst: impulse:"), std::string::npos) << p3->attempts[0];
+  EXPECT_EQ(p3->attempts[1].rfind("30 slices per phase: feasible", 0), 0u) << p3->attempts[1];
+  EXPECT_NE(p3->status.find("(at 30 slices per phase)"), std::string::npos) << p3->status;
+}
+
 // RSS'18 p6: the short hook thrown at the ball, which then slides to the left gripper. Its
 // P2 had the ball slide straight through the long hook's shaft, which lies between them:
 // P2's keyframes are at the hit and at the grasp, clear of the hook. Swept along the slide,
