@@ -111,6 +111,7 @@ int run(int argc, char** argv) {
   int coarsePath = pathopt::PathOptions().coarsePathSlices;
   int finerPath = pathopt::PathOptions().finerPathSlices;
   double finerViolation = pathopt::PathOptions().finerPathViolation;
+  int restIterations = pathopt::PathOptions().restStartsIterations;
   double throwSwing = pathopt::PathOptions().throwSwingWeight;
   int progressIterations = pathopt::PathOptions().solver.progressIterations;
   int keptPatience = pathopt::PathOptions().solver.keptPatience;
@@ -158,6 +159,11 @@ int run(int argc, char** argv) {
   args.option("finer-path-violation", &finerViolation,
               "total constraint violation below which a failed P3 gets the --finer-path solve",
               0, 1e9);
+  args.option("rest-starts-iterations", &restIterations,
+              "the second P2 pass of a node (its contact sides and restarts after the first "
+              "failed) makes no further start after this many solver iterations (0 = no cap; "
+              "docs/lgp.md)",
+              0, 1000000);
   args.option("throw-swing", &throwSwing,
               "P2 weight of the throw-swing cost: a throw's release keyframe half its velocity "
               "times the phase ahead of the phase's start (0 = off; docs/pathopt.md)",
@@ -339,6 +345,7 @@ int run(int argc, char** argv) {
   po.coarsePathSlices = coarsePath;
   po.finerPathSlices = finerPath;
   po.finerPathViolation = finerViolation;
+  po.restStartsIterations = restIterations;
   po.throwSwingWeight = throwSwing;
   po.phaseDuration = phaseDuration;
   po.timeLimit = std::max({levelLimit[0], levelLimit[1], levelLimit[2]});

@@ -211,6 +211,11 @@ BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skele
   // Budgets are CPU seconds of this thread, like the solver's limit: how a bound ends does
   // not depend on the machine's load.
   auto used = [&] { return optim::threadCpuSeconds() - cpu0; };
+  // The other starts stop after PathOptions::restStartsIterations iterations.
+  auto capped = [&](int iterations) {
+    return starts == PathOptions::Starts::kRest && options.restStartsIterations > 0 &&
+           iterations >= options.restStartsIterations;
+  };
   if (!r.feasible && level == BoundLevel::kSequence && options.contactSides > 0) {
     // Contact sides: a guided first solve puts the striker (pusher) on one side of its
     // object, then the bound's own program is solved from there.
@@ -225,6 +230,7 @@ BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skele
       const int k = a / variants;
       const bool endOn = variants == 2 && a % 2 == 0;
       if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
+      if (capped(total)) break;
       // An end-on side solves its pushes with the narrower endOnPushCone (a subset of the
       // bound's feasible set): a pusher coming over its object from behind otherwise slides
       // on top of it, where the normal is vertical and the push pushes nothing.
@@ -289,6 +295,7 @@ BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skele
     int total = r.iterations;
     for (int a = 1; a <= options.restarts; ++a) {
       if (timeLimit > 0 && used() > 0.6 * timeLimit) break;
+      if (capped(total)) break;
       Eigen::VectorXd xs = x0;
       for (int v : robot) xs[v] += noise(rng);
       BoundResult ra = solveBuilt(pp, xs, options, timeLimit > 0 ? timeLimit - used() : 0);
@@ -307,7 +314,8 @@ BoundResult solveLevelStarts(const geometry::Scene& scene, const Skeleton& skele
   const double left = timeLimit > 0 ? timeLimit - used() : 0;
   const bool fallback = level == BoundLevel::kPath ? options.pathCurvatureFallback
                                                    : options.curvatureFallback;
-  if (r.feasible || !fallback || (timeLimit > 0 && left < 0.05 * timeLimit)) return r;
+  if (r.feasible || !fallback || (timeLimit > 0 && left < 0.05 * timeLimit) || capped(r.iterations))
+    return r;
   PathOptions other = options;
   other.numericCurvature = !options.numericCurvature;
   PathProblem retry(scene, skeleton, level, other, coarse, coarseX);

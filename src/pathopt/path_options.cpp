@@ -39,6 +39,7 @@ std::string PathOptions::validate() const {
   if (collisionRechecks < 0) out << "collisionRechecks must be >= 0. ";
   if (coarsePathSlices < 0) out << "coarsePathSlices must be >= 0. ";
   if (finerPathSlices < 0) out << "finerPathSlices must be >= 0. ";
+  if (restStartsIterations < 0) out << "restStartsIterations must be >= 0. ";
   if (!(finerPathViolation >= 0)) out << "finerPathViolation must be >= 0. ";
   if (coarsePathIterations < 1) out << "coarsePathIterations must be >= 1. ";
   if (guidedIterations < 1 || endOnGuidedIterations < 1)

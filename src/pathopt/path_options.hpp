@@ -185,6 +185,12 @@ struct PathOptions {
   /// kAll solve, each with its own time limit.
   enum class Starts { kAll, kFirst, kRest };
   Starts starts = Starts::kAll;
+  /// A kRest solve makes no further start once its starts have taken this many solver
+  /// iterations (0 = no cap). 250 (session 19): in the puzzles every P2 that its other
+  /// starts made feasible was found within 100 iterations of them (two pushes); the rest
+  /// pass of a strike that stays infeasible ran all its sides to about 1000 iterations, a
+  /// third of RSS'18 p6's P2 seconds.
+  int restStartsIterations = 250;
   /// P2: when a solve of a skeleton with an impulse exchange or a push ends infeasible, try
   /// up to this many contact sides before the perturbed restarts: for the k-th horizontal
   /// direction d (starting from the one that points from the struck object towards the

@@ -166,6 +166,38 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
   EXPECT_GT(iterations[1], 2 * o.poseMaxIterations);
 }
 
+// The second P2 pass of a node (BoundEffort::kRest: its contact sides and restarts after the
+// first failed) stops after PathOptions::restStartsIterations. RSS'18 p1's held hook cannot
+// hit the ball into the left gripper's reach: all seven other sides, both restarts and the
+// other Hessian fail, about 1000 iterations.
+TEST(PathoptEvaluator, TheRestPassOfAP2StopsAfterItsIterationBudget) {
+  Loaded l = load("rss18/p1");
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick) (hit stick redBall) (grasp gripperL redBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  BoundJob job;
+  job.skeleton = &sk;
+  job.level = pathopt::BoundLevel::kSequence;
+  job.seed = 1;
+  job.effort = BoundEffort::kRest;
+  int iterations[2] = {0, 0};
+  std::size_t attempts[2] = {0, 0};
+  for (int cap : {0, 250}) {
+    pathopt::PathOptions o = generousLimits();
+    o.restStartsIterations = cap;
+    BoundOutcome r = PathoptEvaluator(l.scene, l.task, o).makeWorker()->evaluate(job);
+    EXPECT_FALSE(r.feasible) << r.status;
+    iterations[cap > 0] = r.iterations;
+    attempts[cap > 0] = r.attempts.size();
+  }
+  EXPECT_GT(iterations[0], 800);
+  EXPECT_GE(iterations[1], 250);
+  // The start that crosses the budget ends: one side is a guided and a free solve.
+  EXPECT_LE(iterations[1], 250 + 2 * 60);
+  EXPECT_LT(attempts[1], attempts[0]);
+  EXPECT_EQ(attempts[0], 7u * 2 + 2 + 1);
+}
+
 // RSS'18 p6 solved (session 18): the short hook is thrown, knocks the long hook aside (it
 // slides off) and flies on into the ball, which slides to the left gripper. At the default
 // 20 slices per phase its P3 stalls near feasibility (violation 0.09: the throw's release
