@@ -19,3 +19,8 @@ if(TARGET corvid_external)
     endif()
   endforeach()
 endif()
+# Runs the corvid binary: its `solve --help` against docs/lgp.md.
+if(TARGET corvid)
+  corvid_add_test(test_lgp_solve_docs SOURCES test_solve_docs.cpp LIBS corvid_common)
+  add_dependencies(test_lgp_solve_docs corvid)
+endif()
