@@ -707,6 +707,17 @@ void PathProblem::Impl::addCollisionTerms() {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       touching.insert({std::min(ra, rb), std::max(ra, rb)});
     };
+    // An object and what it rests, slides or is placed on: the object's body against that
+    // one frame of the support's body, where the frame has a shape (a gripper's frame has
+    // none: the hand's body holds the object). A stick placed on p3's ledge must stay out
+    // of the wall the ledge belongs to (it sat 2 cm inside it, caught by corvid verify).
+    std::set<std::pair<int, int>> onFrame;  // (body root, support frame)
+    auto markOn = [&](int f, int support) {
+      if (scene->frame(support).shape.hasGeometry())
+        onFrame.insert({cfg.bodyRoot(f), support});
+      else
+        mark(f, support);
+    };
     // Frames of an action touch at its switch: exempt from one slice before to one after it
     // in P3 (the slices whose velocities the contact changes), at the two slices of the
     // switch in P1/P2. A wider window let a striker pass through its target before the hit
@@ -717,7 +728,12 @@ void PathProblem::Impl::addCollisionTerms() {
     for (int j = 0; j < K; ++j) {
       const int s = layout.switchSlice[j];
       if (s < 0 || t < s - 1 - window || t > s + window) continue;
-      for (const auto& c : model.constraints[j]) mark(c.frames[0], c.frames[1]);
+      for (const auto& c : model.constraints[j]) {
+        if (c.predicate == Predicate::kAbove || c.predicate == Predicate::kInside)
+          markOn(c.frames[0], c.frames[1]);
+        else
+          mark(c.frames[0], c.frames[1]);
+      }
       // What held a switched object (the gripper of a place or a throw) stays exempt one
       // slice longer in P3. While held, the object may overlap the robot (a grasp only puts
       // the gripper point inside it); at 12.5 ms per slice (40 per phase) a hand at rest
@@ -728,12 +744,12 @@ void PathProblem::Impl::addCollisionTerms() {
         const FrameMode& m = model.modes[j + 1][f];
         const FrameMode& before = model.modes[j][f];
         if (t > s) {
-          if (before.parent >= 0) mark(f, before.parent);
+          if (before.parent >= 0) markOn(f, before.parent);
           continue;
         }
-        if (m.parent >= 0) mark(f, m.parent);
+        if (m.parent >= 0) markOn(f, m.parent);
         if (m.pusher >= 0) mark(f, m.pusher);
-        if (before.parent >= 0) mark(f, before.parent);
+        if (before.parent >= 0) markOn(f, before.parent);
         // What it rested on in the scene only while it still rests there as loaded: a stick
         // picked up from the table and thrown later must not pass through the table then.
         if (before.since == 0)
@@ -743,7 +759,7 @@ void PathProblem::Impl::addCollisionTerms() {
     for (int f = 0; f < cfg.numFrames(); ++f) {
       const FrameMode& m = mode(t, f);
       if (m.kind == ModeKind::kNone) continue;
-      if (m.parent >= 0) mark(f, m.parent);
+      if (m.parent >= 0) markOn(f, m.parent);
       if (m.pusher >= 0) mark(f, m.pusher);
     }
     // The broad phase's boxes overlap within the candidate distance for pairs whose shapes
@@ -754,6 +770,7 @@ void PathProblem::Impl::addCollisionTerms() {
     auto wanted = [&](const geometry::SceneState& at, int a, int b) {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       if (touching.count({std::min(ra, rb), std::max(ra, rb)})) return false;
+      if (onFrame.count({ra, b}) || onFrame.count({rb, a})) return false;
       if (cfg.dofsOf(a).empty() && cfg.dofsOf(b).empty()) return false;
       return collision::frameDistance(at, a, b).distance < near;
     };

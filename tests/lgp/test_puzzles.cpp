@@ -15,6 +15,7 @@
 #include "lgp/mbts.hpp"
 #include "lgp/pathopt_evaluator.hpp"
 #include "lgp/verify.hpp"
+#include "pathopt/path_problem.hpp"
 #include "puzzle_skeletons.hpp"
 #include "translators/load.hpp"
 #include "translators/pddl/parser.hpp"
@@ -249,6 +250,41 @@ TEST(PathoptEvaluator, P3TriesANearMissAtTheFinerStepBeforeTheOtherWindUp) {
   EXPECT_NE(p3->attempts[0].find("worst: impulse:"), std::string::npos) << p3->attempts[0];
   EXPECT_EQ(p3->attempts[1].rfind("30 slices per phase: feasible", 0), 0u) << p3->attempts[1];
   EXPECT_NE(p3->status.find("(at 30 slices per phase)"), std::string::npos) << p3->status;
+}
+
+// RSS'18 p3: a stick placed on the ledge rests on the ledge, not on the wall the ledge
+// belongs to. The collision rows exempt the stick's body from the ledge's frame only, so
+// that it keeps out of the wall (it sat 2 cm inside it, which only corvid verify caught,
+// while the exemption covered the ledge's whole body, around the place). Every pair gets its
+// rows here (a candidate distance of 10 m), so the rows present are exactly the pairs not
+// exempt.
+TEST(PathProblem, AStickPlacedOnTheLedgeStaysClearOfTheWall) {
+  Loaded l = load("rss18/p3");
+  pathopt::Skeleton sk;
+  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick1) (hitSlide stick1 redBall table) "
+                                       "(place gripperR stick1 wall1ledge) (grasp gripperL redBall)"))
+    sk.steps.push_back(l.task.steps[op]);
+  pathopt::PathOptions o;
+  o.collisionCandidateDistance = 10.0;
+  for (pathopt::BoundLevel level : {pathopt::BoundLevel::kSequence, pathopt::BoundLevel::kPath}) {
+    pathopt::PathProblem pp(l.scene, sk, level, o);
+    const int placed = pp.switchSlices()[2];
+    auto has = [&](const std::string& a, const std::string& b, int t) {
+      for (const auto& term : pp.problem().terms()) {
+        const std::string& n = term.term->name();
+        if (n == "collision:" + a + "," + b + "@" + std::to_string(t) ||
+            n == "collision:" + b + "," + a + "@" + std::to_string(t))
+          return true;
+      }
+      return false;
+    };
+    // The slice before the place: the hand still moves the stick, which is meant to touch
+    // the ledge there. From the place on, the stick hangs from the ledge and keeps the pose
+    // it was placed in (the scene checks no body against the body it hangs from).
+    const std::string at = "P" + std::to_string(static_cast<int>(level)) + " slice " + std::to_string(placed - 1);
+    EXPECT_TRUE(has("stick1", "wall1", placed - 1)) << at;
+    EXPECT_FALSE(has("stick1", "wall1ledge", placed - 1)) << at;
+  }
 }
 
 // RSS'18 p6: the short hook thrown at the ball, which then slides to the left gripper. Its
