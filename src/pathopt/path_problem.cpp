@@ -707,10 +707,14 @@ void PathProblem::Impl::addCollisionTerms() {
       const int ra = cfg.bodyRoot(a), rb = cfg.bodyRoot(b);
       touching.insert({std::min(ra, rb), std::max(ra, rb)});
     };
-    // An object and what it rests, slides or is placed on: the object's body against that
-    // one frame of the support's body, where the frame has a shape (a gripper's frame has
-    // none: the hand's body holds the object). A stick placed on p3's ledge must stay out
-    // of the wall the ledge belongs to (it sat 2 cm inside it, caught by corvid verify).
+    // An object brought onto a support at a switch (a place's `above`, a sit's `inside`,
+    // its new parent): the object's body against that one frame of the support's body,
+    // where the frame has a shape (a gripper's frame has none: the hand's body takes what
+    // it grasps). A stick placed on p3's ledge must stay out of the wall the ledge belongs
+    // to (it sat 2 cm inside it one slice before the place, caught by corvid verify). While
+    // an object rests or slides, its support's whole body stays exempt: p4's bucket and
+    // push-to-pad's pad are plates sunk into the table, flush with its top, that a ball may
+    // slide across.
     std::set<std::pair<int, int>> onFrame;  // (body root, support frame)
     auto markOn = [&](int f, int support) {
       if (scene->frame(support).shape.hasGeometry())
@@ -744,12 +748,12 @@ void PathProblem::Impl::addCollisionTerms() {
         const FrameMode& m = model.modes[j + 1][f];
         const FrameMode& before = model.modes[j][f];
         if (t > s) {
-          if (before.parent >= 0) markOn(f, before.parent);
+          if (before.parent >= 0) mark(f, before.parent);
           continue;
         }
         if (m.parent >= 0) markOn(f, m.parent);
         if (m.pusher >= 0) mark(f, m.pusher);
-        if (before.parent >= 0) markOn(f, before.parent);
+        if (before.parent >= 0) mark(f, before.parent);
         // What it rested on in the scene only while it still rests there as loaded: a stick
         // picked up from the table and thrown later must not pass through the table then.
         if (before.since == 0)
@@ -759,7 +763,7 @@ void PathProblem::Impl::addCollisionTerms() {
     for (int f = 0; f < cfg.numFrames(); ++f) {
       const FrameMode& m = mode(t, f);
       if (m.kind == ModeKind::kNone) continue;
-      if (m.parent >= 0) markOn(f, m.parent);
+      if (m.parent >= 0) mark(f, m.parent);
       if (m.pusher >= 0) mark(f, m.pusher);
     }
     // The broad phase's boxes overlap within the candidate distance for pairs whose shapes
