@@ -119,13 +119,15 @@ TEST_P(Puzzle, SearchFindsAVerifiedSolution) {
   expectVerified(*r.solutions[0].trajectory, ps.dir);
 }
 
-/// p4's grasp of the ball with the right arm, which cannot reach it.
-pathopt::Skeleton unreachableGrasp(const Loaded& l) {
+/// The skeleton of a plan written as "(action args) ...".
+pathopt::Skeleton skeletonOf(const Loaded& l, const std::string& plan) {
   pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR blueBall)"))
-    sk.steps.push_back(l.task.steps[op]);
+  for (auto op : parseSkeleton(l.task, plan)) sk.steps.push_back(l.task.steps[op]);
   return sk;
 }
+
+/// p4's grasp of the ball with the right arm, which cannot reach it.
+pathopt::Skeleton unreachableGrasp(const Loaded& l) { return skeletonOf(l, "(grasp gripperR blueBall)"); }
 
 BoundJob poseJob(const pathopt::Skeleton& sk) {
   BoundJob job;
@@ -173,9 +175,7 @@ TEST(PathoptEvaluator, PoseRestartsBoundTheIterationsOfAnInfeasibleP1) {
 // other Hessian fail, about 1000 iterations.
 TEST(PathoptEvaluator, TheRestPassOfAP2StopsAfterItsIterationBudget) {
   Loaded l = load("rss18/p1");
-  pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick) (hit stick redBall) (grasp gripperL redBall)"))
-    sk.steps.push_back(l.task.steps[op]);
+  const pathopt::Skeleton sk = skeletonOf(l, "(grasp gripperR stick) (hit stick redBall) (grasp gripperL redBall)");
   BoundJob job;
   job.skeleton = &sk;
   job.level = pathopt::BoundLevel::kSequence;
@@ -260,10 +260,8 @@ TEST(PathoptEvaluator, P3TriesANearMissAtTheFinerStepBeforeTheOtherWindUp) {
 // exempt.
 TEST(PathProblem, AStickPlacedOnTheLedgeStaysClearOfTheWall) {
   Loaded l = load("rss18/p3");
-  pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick1) (hitSlide stick1 redBall table) "
-                                       "(place gripperR stick1 wall1ledge) (grasp gripperL redBall)"))
-    sk.steps.push_back(l.task.steps[op]);
+  const pathopt::Skeleton sk = skeletonOf(l, "(grasp gripperR stick1) (hitSlide stick1 redBall table) "
+                                             "(place gripperR stick1 wall1ledge) (grasp gripperL redBall)");
   pathopt::PathOptions o;
   o.collisionCandidateDistance = 10.0;
   for (pathopt::BoundLevel level : {pathopt::BoundLevel::kSequence, pathopt::BoundLevel::kPath}) {
@@ -294,10 +292,8 @@ TEST(PathProblem, AStickPlacedOnTheLedgeStaysClearOfTheWall) {
 // failed).
 TEST(PathoptEvaluator, P2SweepsASlidingBallAgainstTheHookInItsWay) {
   Loaded l = load("rss18/p6");
-  pathopt::Skeleton sk;
-  for (auto op : parseSkeleton(l.task, "(grasp gripperR stick2) (throw gripperR stick2) "
-                                       "(hitSlide stick2 redBall table) (grasp gripperL redBall)"))
-    sk.steps.push_back(l.task.steps[op]);
+  const pathopt::Skeleton sk = skeletonOf(l, "(grasp gripperR stick2) (throw gripperR stick2) "
+                                             "(hitSlide stick2 redBall table) (grasp gripperL redBall)");
   BoundJob job;
   job.skeleton = &sk;
   job.level = pathopt::BoundLevel::kSequence;
